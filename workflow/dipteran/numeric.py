@@ -1,0 +1,58 @@
+"""Numeric callables generated from the symbolic model (sympy.lambdify), never re-typed.
+
+Every function has the signature f(theta, omega, T, alpha, beta, gamma, kappa, xi, M0,
+Omega, phi) so that callers pass Params.values() unchanged; `numpy_fn` broadcasts over
+arrays, `mpmath_fn` evaluates at the working precision of mpmath.mp.
+"""
+from __future__ import annotations
+
+from functools import lru_cache
+
+import mpmath
+import numpy as np
+import sympy as sp
+
+from . import model
+from .symbols import M0, Omega, T, alpha, beta, gamma, kappa, omega, phi, theta, xi
+
+ARGS = (theta, omega, T, alpha, beta, gamma, kappa, xi, M0, Omega, phi)
+
+
+def expression(name: str) -> sp.Expr:
+    """A derived expression by name (KeyError lists the names that exist)."""
+    exprs = model.derived()
+    if name not in exprs:
+        raise KeyError(f"no derived expression {name!r}; known: {sorted(exprs)}")
+    return exprs[name]
+
+
+@lru_cache(maxsize=None)
+def numpy_fn(name: str):
+    """numpy version of a derived expression (or its n-th theta-derivative: 'moment@3')."""
+    return sp.lambdify(ARGS, _expr(name), modules="numpy")
+
+
+@lru_cache(maxsize=None)
+def mpmath_fn(name: str):
+    """mpmath version of a derived expression, for high-precision evaluation."""
+    return sp.lambdify(ARGS, _expr(name), modules="mpmath")
+
+
+def _expr(name: str) -> sp.Expr:
+    base, _, order = name.partition("@")
+    expr = expression(base)
+    return sp.diff(expr, theta, int(order)) if order else expr
+
+
+def evaluate(name: str, theta_values, p, omega_values=0.0, T_values=0.0) -> np.ndarray:
+    """numpy evaluation of a derived expression at angles theta for Params p."""
+    th = np.asarray(theta_values, dtype=float)
+    out = numpy_fn(name)(th, omega_values, T_values, *p.values())
+    return np.broadcast_to(np.asarray(out, dtype=float), np.broadcast(th, omega_values).shape).copy()
+
+
+def evaluate_mp(name: str, theta_value, p, omega_value=0, T_value=0):
+    """mpmath evaluation at the current mpmath.mp precision (parameters taken exactly)."""
+    vals = [mpmath.mpf(v) for v in p.values()]
+    return mpmath_fn(name)(mpmath.mpf(theta_value) if not isinstance(theta_value, mpmath.mpf)
+                           else theta_value, mpmath.mpf(omega_value), mpmath.mpf(T_value), *vals)

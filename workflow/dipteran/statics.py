@@ -1,0 +1,86 @@
+"""Statics of the conservative system (11): potential, moment, stiffness and equilibria.
+
+All values come from the expressions that `model` derives from the Lagrangian.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import mpmath
+import numpy as np
+
+from .numeric import evaluate, evaluate_mp
+from .params import Params
+
+#: working precision (decimal digits) for equilibrium existence and classification
+DPS = 60
+
+
+def potential(theta, p: Params) -> np.ndarray:
+    """PEN(theta), Eq. (12) derived: the potential energy over 2 k l^2."""
+    return evaluate("potential", theta, p)
+
+
+def moment(theta, p: Params) -> np.ndarray:
+    """M_s(theta) = dPEN/dtheta, Eq. (13b) derived (the restoring moment)."""
+    return evaluate("moment", theta, p)
+
+
+def stiffness(theta, p: Params) -> np.ndarray:
+    """K(theta) = dM_s/dtheta, Eq. (18) derived."""
+    return evaluate("stiffness", theta, p)
+
+
+def hamiltonian(theta, omega, p: Params) -> np.ndarray:
+    """H(theta, omega) = kappa omega^2/2 + PEN(theta), Eq. (14) derived."""
+    return evaluate("hamiltonian", theta, p, omega_values=omega)
+
+
+@dataclass(frozen=True)
+class Equilibrium:
+    """One equilibrium (theta, 0) of system (11) in (-pi, pi].
+
+    label: the paper's name of Eq. (17): theta1 = 0, theta2 = pi, theta3/theta4 = +-acos(.)
+    kind: "center" or "saddle"; degenerate: the stiffness vanishes and the kind was read from
+    the leading nonzero Taylor term of the moment; cusp: the spring length vanishes there
+    (alpha = beta at theta = 0), the moment jumps, and stiffness is -inf.
+    """
+
+    theta: float
+    stiffness: float
+    kind: str
+    label: str
+    degenerate: bool = False
+    cusp: bool = False
+
+
+def equilibria(p: Params) -> list[Equilibrium]:
+    """Every equilibrium in (-pi, pi], sorted by theta, with stiffness and kind."""
+    with mpmath.workdps(DPS):
+        found = [(mpmath.mpf(0), "theta1"), (mpmath.pi, "theta2")]
+        c3 = evaluate_mp("cos_theta3", 0, p)
+        if p.alpha * p.beta + p.gamma > 0 and -1 < c3 < 1:
+            th3 = mpmath.acos(c3)
+            # the root of the squared equation must be a root of the moment itself
+            if abs(evaluate_mp("moment_bracket", th3, p)) < mpmath.mpf(10) ** (-DPS // 2):
+                found += [(th3, "theta3"), (-th3, "theta4")]
+        out = [_classify(th, label, p) for th, label in found]
+    return sorted(out, key=lambda e: e.theta)
+
+
+def _classify(th, label: str, p: Params) -> Equilibrium:
+    if label == "theta1" and p.alpha == p.beta:
+        return Equilibrium(0.0, float("-inf"), "saddle", label, cusp=True)
+    tiny = mpmath.mpf(10) ** (-DPS // 2)
+    K = evaluate_mp("stiffness", th, p)
+    theta_f = float(th)
+    if abs(K) > tiny:
+        return Equilibrium(theta_f, float(K), "center" if K > 0 else "saddle", label)
+    for order in range(2, 12):
+        dM = evaluate_mp(f"moment@{order}", th, p)
+        if abs(dM) > tiny:
+            # PEN ~ dM/(order+1)! (theta - th)^(order+1): a minimum only for an even power
+            center = order % 2 == 1 and dM > 0
+            return Equilibrium(theta_f, 0.0, "center" if center else "saddle", label,
+                               degenerate=True)
+    raise ValueError(f"equilibrium {label} at theta = {theta_f} of {p}: moment flat to order 11")
