@@ -26,7 +26,7 @@ from functools import lru_cache
 
 import sympy as sp
 
-from .symbols import (B, H, I, M0, Omega, a, alpha, b, beta, c, d, g, gamma, k, kappa,
+from .symbols import (K, lam, M0, Omega, a, alpha, b, beta, c, d, g, gamma, k, kappa,
                       l, m, m0, omega, omega0, omega_n, phi, t, T, theta, xi)
 
 # -- the Lagrangian, dimensional ------------------------------------------------------------
@@ -116,6 +116,13 @@ def derived() -> dict[str, sp.Expr]:
     rhs_theta = omega
     rhs_omega = (-damping_coeff * omega - moment + forcing) / inert
     jac = sp.Matrix([rhs_theta, rhs_omega]).jacobian([theta, omega])
+    # conservative linearisation: J = [[0, 1], [-K/kappa, 0]] at any equilibrium
+    j0 = jac.subs({xi: 0, M0: 0, omega: 0})
+    if sp.simplify(j0[1, 0] + stiffness / inert) != 0 or j0[1, 1] != 0:
+        raise AssertionError("conservative Jacobian is not [[0, 1], [-K/kappa, 0]]")
+    j_k = sp.Matrix([[0, 1], [-K / inert, 0]])
+    char_poly = sp.expand((lam * sp.eye(2) - j_k).det())
+    eigen = j_k.eigenvects()
     # equilibria: moment = sin(theta) * bracket(cos theta); bracket = 0 gives cos(theta_3)
     bracket = sp.simplify(sp.expand(moment / sp.sin(theta)))
     x = sp.Symbol("x", real=True)
@@ -141,6 +148,10 @@ def derived() -> dict[str, sp.Expr]:
         "rhs_theta": rhs_theta,                 # system (10)
         "rhs_omega": rhs_omega,
         "jacobian": jac,                        # damped and forced; (25) at xi = M0 = 0
+        "jacobian_K": j_k,                      # (25): conservative, in terms of K
+        "characteristic_polynomial": char_poly, # (26): det(lambda I - J)
+        "eigenvalues": [ev for ev, _, _ in eigen],      # (27), (28), (30)
+        "eigenvectors": [sp.simplify(vs[0] / vs[0][0]) for _, _, vs in eigen],  # (29), (31)
         "moment_bracket": bracket,              # M_s / sin(theta)
         "cos_theta3": cos3,                     # Eq. (17): theta_3,4 = +-acos(cos_theta3)
         "PEN1": sp.simplify(pen.subs(theta, 0)),        # Eq. (13a)

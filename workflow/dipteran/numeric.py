@@ -38,10 +38,19 @@ def mpmath_fn(name: str):
     return sp.lambdify(ARGS, _expr(name), modules="mpmath")
 
 
+#: (spring length / l)^2 without cancellation near theta = 0 when alpha ~ beta
+_D = alpha**2 + beta**2 - 2 * alpha * beta * sp.cos(theta)
+_D_STABLE = (alpha - beta) ** 2 + 4 * alpha * beta * sp.sin(theta / 2) ** 2
+assert sp.simplify(sp.expand_trig(_D_STABLE.rewrite(sp.cos)) - _D) == 0
+
+
 def _expr(name: str) -> sp.Expr:
+    """The expression to compile: derived, differentiated if asked, D written stably."""
     base, _, order = name.partition("@")
     expr = expression(base)
-    return sp.diff(expr, theta, int(order)) if order else expr
+    if order:
+        expr = sp.diff(expr, theta, int(order))
+    return expr.subs(_D, _D_STABLE)
 
 
 def evaluate(name: str, theta_values, p, omega_values=0.0, T_values=0.0) -> np.ndarray:

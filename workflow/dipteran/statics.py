@@ -5,12 +5,15 @@ All values come from the expressions that `model` derives from the Lagrangian.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import lru_cache
 
 import mpmath
 import numpy as np
+import sympy as sp
 
-from .numeric import evaluate, evaluate_mp
+from .numeric import evaluate, evaluate_mp, expression
 from .params import Params
+from .symbols import alpha, beta, theta
 
 #: working precision (decimal digits) for equilibrium existence and classification
 DPS = 60
@@ -23,12 +26,39 @@ def potential(theta, p: Params) -> np.ndarray:
 
 def moment(theta, p: Params) -> np.ndarray:
     """M_s(theta) = dPEN/dtheta, Eq. (13b) derived (the restoring moment)."""
+    _refuse_cusp(theta, p, "moment")
     return evaluate("moment", theta, p)
 
 
 def stiffness(theta, p: Params) -> np.ndarray:
     """K(theta) = dM_s/dtheta, Eq. (18) derived."""
+    _refuse_cusp(theta, p, "stiffness")
     return evaluate("stiffness", theta, p)
+
+
+def cusp_limits(p: Params) -> tuple[float, float]:
+    """One-sided limits M_s(0-), M_s(0+) where alpha = beta (the spring length vanishes)."""
+    if p.alpha != p.beta:
+        raise ValueError(f"cusp_limits: alpha = {p.alpha} != beta = {p.beta}: M_s is smooth at 0")
+    lo, hi = _cusp_limit_exprs()
+    return float(lo.subs(beta, p.beta)), float(hi.subs(beta, p.beta))
+
+
+@lru_cache(maxsize=None)
+def _cusp_limit_exprs():
+    """lim M_s(theta -> 0-+) at alpha = beta, taken by sympy from the derived moment."""
+    m = expression("moment").subs(alpha, beta)
+    return sp.limit(m, theta, 0, "-"), sp.limit(m, theta, 0, "+")
+
+
+def _refuse_cusp(theta, p: Params, what: str):
+    """alpha = beta makes the spring length vanish at theta = 0 (mod 2 pi): M_s jumps there."""
+    if p.alpha == p.beta and np.any(np.isclose(np.mod(np.asarray(theta, float) + np.pi,
+                                                        2 * np.pi) - np.pi, 0.0, atol=0.0)):
+        raise ValueError(
+            f"{what}: alpha = beta = {p.alpha} makes the spring length vanish at theta = 0, "
+            f"where the moment jumps from +beta to -beta (see cusp_limits); "
+            f"evaluate on either side of theta = 0")
 
 
 def hamiltonian(theta, omega, p: Params) -> np.ndarray:

@@ -1,0 +1,20 @@
+# dipteran: rebuild every figure, table and report of Han & Zhang from the derived model.
+# Thin on purpose: configuration + validation, the rule files, and `all`.
+from pathlib import Path
+
+configfile: "config/config.yaml"
+
+
+include: "workflow/rules/common.smk"
+include: "workflow/rules/derive.smk"
+include: "workflow/rules/statics.smk"
+include: "workflow/rules/report.smk"
+
+
+rule all:
+    default_target: True
+    input:
+        DERIVATIONS,
+        AUDIT,
+        figure_outputs(FIGURES),
+        REPORT,

@@ -1,0 +1,55 @@
+$schema: "https://json-schema.org/draft/2020-12/schema"
+description: dipteran pipeline configuration
+type: object
+additionalProperties: false
+required: [audit, figures]
+$defs:
+  range:
+    type: object
+    additionalProperties: false
+    required: [min, max, n]
+    properties:
+      min: {type: number, exclusiveMinimum: 0}
+      max: {type: number, exclusiveMinimum: 0}
+      n: {type: integer, minimum: 2, maximum: 2001}
+  panel:
+    type: object
+    additionalProperties: false
+    required: [gamma, letters]
+    properties:
+      gamma: {type: number, minimum: -10, maximum: 10}
+      letters:
+        type: array
+        minItems: 2
+        maxItems: 2
+        items: {type: string, pattern: "^[a-z]$"}
+  curve_figure:
+    type: object
+    additionalProperties: false
+    required: [beta, panels, alpha_surface, theta_points, alpha_curves]
+    properties:
+      beta: {type: number, exclusiveMinimum: 0}
+      panels: {type: array, minItems: 1, maxItems: 4, items: {$ref: "#/$defs/panel"}}
+      alpha_surface: {$ref: "#/$defs/range"}
+      theta_points: {type: integer, minimum: 11, maximum: 5001}
+      alpha_curves:
+        type: array
+        minItems: 1
+        maxItems: 12
+        items: {type: number, exclusiveMinimum: 0}
+properties:
+  audit:
+    type: object
+    additionalProperties: false
+    required: [points, dps, seed]
+    properties:
+      points: {type: integer, minimum: 200, maximum: 100000}
+      dps: {type: integer, minimum: 30, maximum: 200}
+      seed: {type: integer, minimum: 0}
+  figures:
+    type: object
+    additionalProperties: false
+    required: [fig02, fig04]
+    properties:
+      fig02: {$ref: "#/$defs/curve_figure"}
+      fig04: {$ref: "#/$defs/curve_figure"}

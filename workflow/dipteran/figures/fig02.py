@@ -1,0 +1,7 @@
+"""Fig. 2: the potential energy PEN(theta) of Eq. (12), derived, over theta and alpha."""
+from ..statics import potential
+from .surface_curves import draw
+
+
+def run(cfg: dict, out: dict):
+    return draw(potential, r"$PEN$", cfg, out, mark_at="value")

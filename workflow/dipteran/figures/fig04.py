@@ -1,0 +1,7 @@
+"""Fig. 4: the restoring moment M_s(theta) of Eq. (13b), derived, over theta and alpha."""
+from ..statics import moment
+from .surface_curves import draw
+
+
+def run(cfg: dict, out: dict):
+    return draw(moment, r"$M_s$", cfg, out, mark_at="zero")

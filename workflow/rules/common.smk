@@ -1,0 +1,25 @@
+# Shared helpers: configuration validated before any job runs, figure registry, paths.
+from dipteran.config import ConfigError, validate as _validate_config
+
+try:
+    _validate_config(config, Path(workflow.basedir) / "config" / "schema.yaml",
+                     source="config/config.yaml")
+except ConfigError as _err:
+    raise WorkflowError(str(_err))
+
+RESULTS = "results"
+DERIVATIONS = f"{RESULTS}/derivations/derivations.md"
+AUDIT = f"{RESULTS}/tables/equation_audit.csv"
+REPORT = [f"{RESULTS}/report/index.html", f"{RESULTS}/report/README.md"]
+#: paper figure -> section (the report's category); one rule per figure is made from this
+FIGURES = {"fig02": "Statics", "fig04": "Statics"}
+LIB = [str(p) for p in Path(workflow.basedir, "workflow", "dipteran").rglob("*.py")]
+
+
+def figure_outputs(names):
+    """Every file that the figure contract asks of the figures `names`."""
+    out = []
+    for name in names:
+        out += [f"{RESULTS}/figures/{name}.png", f"{RESULTS}/figures/{name}.svg",
+                f"{RESULTS}/data/{name}.csv"]
+    return out

@@ -1,0 +1,22 @@
+# Section 3: potential energy and moment of force (one rule per paper figure).
+
+for _fig in FIGURES:
+
+    rule:
+        name: _fig
+        message: f"Building {_fig} from config figures.{_fig}"
+        input:
+            LIB,
+            caption=f"workflow/report/{_fig}.rst",
+        output:
+            png=report(f"{RESULTS}/figures/{_fig}.png", caption=f"../report/{_fig}.rst",
+                       category=FIGURES[_fig], labels={"figure": _fig}),
+            svg=f"{RESULTS}/figures/{_fig}.svg",
+            csv=f"{RESULTS}/data/{_fig}.csv",
+        params:
+            name=_fig,
+            cfg=config["figures"][_fig],
+        log:
+            f"{RESULTS}/logs/{_fig}.log",
+        script:
+            "../scripts/figure.py"
