@@ -27,10 +27,10 @@ from functools import lru_cache
 import sympy as sp
 
 from .symbols import (K, lam, M0, Omega, a, alpha, b, beta, c, d, g, gamma, k, kappa,
-                      l, m, m0, omega, omega0, omega_n, phi, t, T, theta, xi)
+                      l, m, m0, omega, omega0, omega_n, omega_T, phi, t, T, theta,
+                      theta_T, theta_TT, xi)
 
 # -- the Lagrangian, dimensional ------------------------------------------------------------
-theta_T, theta_TT, omega_T = sp.symbols("theta_T theta_TT omega_T", real=True)
 th = sp.Function("theta")(t)                   # theta(t), the generalized coordinate
 thd = th.diff(t)
 spring_length = sp.sqrt(a**2 + b**2 - 2 * a * b * sp.cos(th))   # |AC| = |BC|

@@ -23,7 +23,7 @@ import sympy as sp
 from .symbols import (
     A_p, B, H, I, K, M0, Omega, Omega_n, T, T0, a, alpha, b, beta, c, d, epsilon, g, gamma,
     k, kappa, kmod, l, lam, m, m0, n, omega, omega0, omega_n, phi, s, t, theta, theta0,
-    theta_1, theta_2, theta_3, theta_4, theta_i, xi, xi0,
+    theta_1, theta_2, theta_3, theta_4, theta_i, xi, xi0, theta_T, theta_TT, omega_T,
 )
 
 # --- symbols not in symbols.py, created here (no assumptions unless stated) ---
@@ -33,8 +33,7 @@ dPi_dthd = sp.Symbol("dPi/dthetadot")                         # printed dPi/d(th
 dPi_dth = sp.Symbol("dPi/dtheta")                             # printed dPi/dtheta in (5)
 dPsi_dth = sp.Symbol("dPsi/dtheta")                           # printed dPsi/dtheta in (5)
 omega_print = sp.Symbol("omega_print", positive=True)         # bare printed omega of (4)
-thp, thpp = sp.Symbol("theta_T"), sp.Symbol("theta_TT")       # d(theta)/dT, d2(theta)/dT2
-omp = sp.Symbol("omega_T")                                    # d(omega)/dT
+thp, thpp, omp = theta_T, theta_TT, omega_T                   # d(theta)/dT, d2(theta)/dT2, d(omega)/dT
 PEN, PEN_1, PEN_2 = sp.symbols("PEN PEN_1 PEN_2")             # potential energy (12), (13a)
 M_s, F_s = sp.Symbol("M_s"), sp.Symbol("F_s")                 # moment (13b); F_s of (23)
 S_i = sp.Symbol("S_i")                                        # equilibrium point (16)

@@ -53,3 +53,7 @@ kmod = sp.Symbol("k_mod", positive=True)       # elliptic modulus
 n = sp.Symbol("n", integer=True)
 lam = sp.Symbol("lambda")                      # eigenvalue
 I = sp.Symbol("I", positive=True)              # polar moment of inertia (kg m^2)
+# derivatives with respect to dimensionless time, as plain symbols
+theta_T = sp.Symbol("theta_T", real=True)      # d(theta)/dT
+theta_TT = sp.Symbol("theta_TT", real=True)    # d^2(theta)/dT^2
+omega_T = sp.Symbol("omega_T", real=True)      # d(omega)/dT
