@@ -58,7 +58,8 @@ MARK = {"center": dict(marker="o", mfc="k", mec="k"), "saddle": dict(marker="o",
 #
 # Each CSV is tidy (`panel, series, x, y, z`): a curve is a series `alpha=...` with
 # $x = \theta$, $y$ = value; an equilibrium marker is a series `alpha=...:kind:label`.
-# Nothing is recomputed here.
+# Nothing is recomputed here. With the default `config/config.yaml`, $\beta = 1$ and panels
+# (b) and (d) are $\gamma = 0.5$ and $\gamma = 0$.
 
 # %%
 QUANTITY = {"fig02": r"$PEN$", "fig04": r"$M_s$"}
@@ -67,24 +68,27 @@ QUANTITY = {"fig02": r"$PEN$", "fig04": r"$M_s$"}
 def replot(name: str):
     csv = RESULTS / "data" / f"{name}.csv"
     if not csv.is_file():
-        print(f"{csv} is missing: run the pipeline (snakemake {csv.relative_to(RESULTS.parent)}) "
+        print(f"{csv} is missing: run the pipeline (snakemake results/data/{name}.csv) "
               f"to write it; skipping {name}.")
         return
     data = pd.read_csv(csv)
     fig, axes = plt.subplots(1, 2, figsize=(10, 3.6), sharey=True)
     for ax, letter in zip(axes, "bd"):
         panel = data[data.panel == letter]
+        curves = [s for s in panel.series.unique() if ":" not in s]   # alpha=..., in order
         for series, rows in panel.groupby("series", sort=False):
-            if ":" in series:                                   # an equilibrium marker
+            if ":" in series:                                   # alpha=...:kind:label
                 kind = series.split(":")[1]
                 ax.plot(rows.x, rows.y, ls="none", ms=4, zorder=3, **MARK[kind])
-            else:                                               # a curve alpha=...
-                ax.plot(rows.x, rows.y, label=series.replace("alpha", r"$\alpha$"))
+            else:
+                ax.plot(rows.x, rows.y, color=f"C{curves.index(series)}",
+                        label=series.replace("alpha", r"$\alpha$"))
         ax.set(xlim=(-np.pi, np.pi), xlabel=r"$\theta$", title=f"{name} ({letter})")
         ax.set_xticks(*TICKS)
         ax.legend(ncol=2, fontsize="small")
     axes[0].set_ylabel(QUANTITY[name])
     fig.suptitle(f"{csv.relative_to(RESULTS.parent)}  (● center, ○ saddle)")
+    fig.tight_layout()
     plt.show()
 
 
@@ -97,30 +101,31 @@ for name in QUANTITY:
 # $PEN$, $M_s$ and $K$ over $\theta \in (-\pi, \pi)$ for the parameters above, with the
 # equilibria marked. When $\alpha = \beta$ the spring length vanishes at $\theta = 0$: the
 # moment jumps there and the library refuses to evaluate $M_s$ or $K$ at exactly
-# $\theta = 0$ (it raises `ValueError`), so the grid then leaves that point out.
+# $\theta = 0$ (it raises `ValueError`). The grid below has an even number of points, so it
+# never contains $\theta = 0$, and in that case the curves are drawn either side of it.
 
 # %%
 p = D.Params(alpha, beta, gamma)
 theta = np.linspace(-np.pi, np.pi, 722)[1:-1]       # open interval; an even count skips 0
-if p.alpha == p.beta:
-    theta = theta[~np.isclose(theta, 0.0, rtol=0.0, atol=1e-12)]
-    print(f"alpha = beta = {alpha}: theta = 0 is a cusp (moment jumps); left out of the grid")
+segments = [theta]
+if p.alpha == p.beta:                               # draw either side of the cusp apart
+    segments = [theta[theta < 0], theta[theta > 0]]
+    print(f"alpha = beta = {alpha}: theta = 0 is a cusp (the moment jumps), not on the grid")
 eqs = D.equilibria(p)
 
 fig, axes = plt.subplots(1, 3, figsize=(13, 3.6))
 for ax, fn, label in zip(axes, [D.potential, D.moment, D.stiffness], ["$PEN$", "$M_s$", "$K$"]):
-    values = fn(theta, p)
-    ax.plot(theta, values)
+    for th in segments:
+        ax.plot(th, fn(th, p), color="C0")
     ax.axhline(0.0, color="0.7", lw=0.8)
     for e in eqs:
-        if not e.cusp:                                  # no finite value at the cusp
+        if not e.cusp or fn is D.potential:             # M_s and K have no value at the cusp
             ax.plot([e.theta], fn(np.array([e.theta]), p), ls="none", ms=5, zorder=3,
                     **MARK[e.kind])
-    if fn is D.stiffness and p.alpha == p.beta:         # K -> -inf at the cusp: clip the view
-        ax.set_ylim(*np.nanpercentile(values, [2, 100]) * 1.1)
     ax.set(xlim=(-np.pi, np.pi), xlabel=r"$\theta$", ylabel=label)
     ax.set_xticks(*TICKS)
 fig.suptitle(rf"$\alpha={alpha:g},\ \beta={beta:g},\ \gamma={gamma:g}$  (● center, ○ saddle)")
+fig.tight_layout()
 plt.show()
 
 # %% [markdown]
@@ -151,6 +156,7 @@ for ax, g in zip(axes[0], gamma_sweep):
     ax.set_yticks(*TICKS)
     ax.legend(fontsize="small")
 axes[0, 0].set_ylabel(r"equilibrium $\theta$")
+fig.tight_layout()
 plt.show()
 
 # %% [markdown]

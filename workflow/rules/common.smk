@@ -1,9 +1,11 @@
 # Shared helpers: configuration validated before any job runs, figure registry, paths.
 from dipteran.config import ConfigError, validate as _validate_config
 
+# a --configfile is layered over config/config.yaml: the merged result is what is validated
+_SOURCES = ", ".join(str(f) for f in getattr(workflow, "configfiles", [])) or "config"
 try:
     _validate_config(config, Path(workflow.basedir) / "config" / "schema.yaml",
-                     source="config/config.yaml")
+                     source=f"config (from {_SOURCES})")
 except ConfigError as _err:
     raise WorkflowError(str(_err))
 
