@@ -22,7 +22,7 @@ rebuild: env
 	$(BIN)/snakemake --cores $(CORES)
 
 test: env
-	$(BIN)/python -m pytest -n 2 -ra
+	$(BIN)/python -m pytest -n 2 --dist loadfile -ra
 
 bench: env
 	$(BIN)/python workflow/scripts/bench.py

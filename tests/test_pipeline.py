@@ -101,3 +101,12 @@ def test_dry_run_and_lint():
     lints = [ln.strip() for ln in (lint.stdout + lint.stderr).splitlines()
              if ln.strip().startswith("* ")]
     assert lints and all("conda environment or container" in ln for ln in lints), lints
+
+
+def test_snakemake_report(tmp_path):
+    """`snakemake --report` gathers the figures and their captions into one HTML file."""
+    out = tmp_path / "report.html"
+    run = _snakemake(ROOT, "--report", str(out))
+    assert run.returncode == 0, run.stderr[-3000:]
+    text = out.read_text(errors="replace")
+    assert "fig02" in text and "fig04" in text
