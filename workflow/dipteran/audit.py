@@ -69,12 +69,12 @@ class Settings:
 
 
 # -- evaluation ------------------------------------------------------------------------------
-def plain(expr):
+def plain(expr, keep_omega_n=False):
     """Replace theta(t) and its time derivatives by plain symbols (theta, thetadot, ...), and
-    omega_n by sqrt(k/m)."""
+    omega_n by sqrt(k/m) unless asked to keep it (for display)."""
     th = model.th
     expr = sp.sympify(expr).subs({th.diff(t, 2): thdd}).subs({th.diff(t): thd}).subs(th, theta)
-    return expr.subs(omega_n, model.OMEGA_N)
+    return expr if keep_omega_n else expr.subs(omega_n, model.OMEGA_N)
 
 
 def _value(expr, point):
@@ -173,7 +173,7 @@ def _text(expr) -> str:
     """Readable one-line form (theta(t) shown as theta; integrals kept as printed)."""
     if not isinstance(expr, sp.Basic):
         return str(expr)
-    return sp.sstr(expr if expr.has(sp.Integral) else plain(expr))
+    return sp.sstr(expr if expr.has(sp.Integral) else plain(expr, keep_omega_n=True))
 
 
 class Audit:
