@@ -7,7 +7,7 @@ configfile: "config/config.yaml"
 
 include: "workflow/rules/common.smk"
 include: "workflow/rules/derive.smk"
-include: "workflow/rules/statics.smk"
+include: "workflow/rules/figures.smk"
 include: "workflow/rules/report.smk"
 
 

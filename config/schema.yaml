@@ -47,9 +47,7 @@ properties:
       dps: {type: integer, minimum: 30, maximum: 200}
       seed: {type: integer, minimum: 0}
   figures:
+    # one block per figure; the schema of figures.NAME is config/schema.d/NAME.yaml, merged
+    # in by dipteran.config.load_schema (every figure with a schema must be configured)
     type: object
     additionalProperties: false
-    required: [fig02, fig04]
-    properties:
-      fig02: {$ref: "#/$defs/curve_figure"}
-      fig04: {$ref: "#/$defs/curve_figure"}

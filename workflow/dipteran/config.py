@@ -32,9 +32,20 @@ def _explain(err: jsonschema.ValidationError) -> str:
     return f"key {key}: value {err.instance!r} is not allowed; must be {words.get(rule, rule)} {allowed}"
 
 
+def load_schema(schema_path: Path) -> dict:
+    """The root schema with every figure's fragment (schema.d/NAME.yaml) merged in."""
+    schema_path = Path(schema_path)
+    schema = yaml.safe_load(schema_path.read_text())
+    figures = schema["properties"]["figures"]
+    figures["properties"] = {f.stem: yaml.safe_load(f.read_text())
+                             for f in sorted(schema_path.parent.glob("schema.d/*.yaml"))}
+    figures["required"] = sorted(figures["properties"])
+    return schema
+
+
 def validate(config: dict, schema_path: Path, source: str = "config") -> dict:
     """Validate a config dict against the YAML schema; ConfigError lists every problem."""
-    schema = yaml.safe_load(Path(schema_path).read_text())
+    schema = load_schema(schema_path)
     validator = jsonschema.Draft202012Validator(schema)
     errors = sorted(validator.iter_errors(config), key=lambda e: list(map(str, e.absolute_path)))
     if errors:

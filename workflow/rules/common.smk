@@ -1,4 +1,6 @@
 # Shared helpers: configuration validated before any job runs, figure registry, paths.
+from importlib import import_module
+
 from dipteran.config import ConfigError, validate as _validate_config
 
 # a --configfile is layered over config/config.yaml: the merged result is what is validated
@@ -13,8 +15,10 @@ RESULTS = "results"
 DERIVATIONS = f"{RESULTS}/derivations/derivations.md"
 AUDIT = f"{RESULTS}/tables/equation_audit.csv"
 REPORT = [f"{RESULTS}/report/index.html", f"{RESULTS}/report/README.md"]
-#: paper figure -> section (the report's category); one rule per figure is made from this
-FIGURES = {"fig02": "Statics", "fig04": "Statics"}
+#: figure -> paper section (the report's category): every configured figure, in paper order;
+#: one rule per figure is generated from this registry (figures.smk)
+FIGURES = {name: import_module(f"dipteran.figures.{name}").SECTION
+           for name in sorted(config["figures"])}
 LIB = [str(p) for p in Path(workflow.basedir, "workflow", "dipteran").rglob("*.py")]
 
 

@@ -1,5 +1,6 @@
-"""One module per figure, each with run(cfg, out): cfg is the figure's config block, out the
-paths {png, svg, csv} to write.  `figures.run(name, cfg, out)` dispatches by target name."""
+"""One module per figure, each with SECTION (the paper section it belongs to, the report's
+grouping) and run(cfg, out): cfg is the figure's config block, out the paths {png, svg, csv}
+to write.  `figures.run(name, cfg, out)` dispatches by target name."""
 from importlib import import_module
 
 

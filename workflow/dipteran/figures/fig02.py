@@ -2,6 +2,8 @@
 from ..statics import potential
 from .surface_curves import draw
 
+SECTION = "Section 3: statics"
+
 
 def run(cfg: dict, out: dict):
     return draw(potential, r"$PEN$", cfg, out, mark_at="value")

@@ -2,6 +2,8 @@
 from ..statics import moment
 from .surface_curves import draw
 
+SECTION = "Section 3: statics"
+
 
 def run(cfg: dict, out: dict):
     return draw(moment, r"$M_s$", cfg, out, mark_at="zero")

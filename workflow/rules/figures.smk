@@ -1,4 +1,5 @@
-# Section 3: potential energy and moment of force (one rule per paper figure).
+# One rule per figure (paper figures figNN and extensions ext_*), generated from FIGURES:
+# each calls dipteran.figures.NAME.run with its config block figures.NAME.
 
 for _fig in FIGURES:
 
