@@ -339,7 +339,9 @@ def _section3_4(A: Audit, dv):
     A.check("24.B1", dv["K1"], "B1: K(0) = 0, zero sets compared", mode="proportional",
             constraint=lambda p: abs(p[alpha] - p[beta]) > 1e-3)
     A.check("24.B2", dv["K2"], "B2: K(pi) = 0 <=> alpha beta - alpha beta/(alpha + beta) + "
-            "gamma = 0; printed -gamma flips the gravity term", mode="proportional")
+            "gamma = 0; printed -gamma flips the gravity term; " + _off_set_point(
+                _rhs("24.B2"), dv["K2"], {alpha: 0.25, gamma: 0.05}, beta, (0.01, 0.75)),
+            mode="proportional")
     jk = dv["jacobian_K"]
     Kf = printed.Kf
     A.add("25", "definition", jk, "J_i at S_i; entries below")
@@ -348,6 +350,20 @@ def _section3_4(A: Audit, dv):
     A.check("25.a21", jk[1, 0], "a21 = -K/kappa", printed_expr=_rhs("25.a21").subs(Kf(theta_i), K),
             up_to=[KAPPA_1])
     _linear_algebra(A, dv)
+
+
+def _off_set_point(printed_set, derived_set, fixed, free, bracket) -> str:
+    """A point on the derived zero set (root in `free` by bisection at mpmath precision, the
+    other parameters `fixed`) and the printed set's expression there."""
+    f = sp.lambdify(free, plain(derived_set).subs(fixed), "mpmath")
+    grid = [bracket[0] + (bracket[1] - bracket[0]) * i / 200 for i in range(201)]
+    lo, hi = next((x, y) for x, y in zip(grid, grid[1:]) if f(x) * f(y) < 0)
+    with mpmath.workdps(30):
+        root = mpmath.findroot(f, (lo, hi), solver="bisect")
+        value = plain(printed_set).subs(fixed).subs(free, root)
+    point = ", ".join(f"{s}={v:g}" for s, v in fixed.items())
+    return (f"on the derived set at {point}, {free}={mpmath.nstr(root, 10)} the printed "
+            f"expression is {mpmath.nstr(sp.N(value, 20), 10)}, not 0")
 
 
 def _theta3_exists(p) -> bool:
