@@ -23,3 +23,77 @@ figures:
     alpha_surface: {min: 0.1, max: 3.0, n: 59}
     theta_points: 241
     alpha_curves: [0.5, 1.0, 1.5, 2.0, 2.5, 3.0]
+  fig03:               # PEN_1 = PEN(0), PEN_2 = PEN(+-pi), Eq. (13a); caption of Fig. 3
+    gamma: 0.0
+    alpha_surface: {min: 0.02, max: 2.0, n: 81}    # the same grid for beta: the cusp
+    beta_surface: {min: 0.02, max: 2.0, n: 81}     # ridge alpha = beta lies on grid nodes
+    alpha_curves: {min: 0.005, max: 2.0, n: 400}
+    curve_betas: [1.0, 2.0]     # panels (c) and (d)
+  fig06:               # equilibria, Eqs. (15)-(17), and pitchforks; caption of Fig. 6
+    panels:            # (a, b) and (c, d): surface + bifurcation diagram for one gamma each
+      - {gamma: 0.5, letters: [a, b]}
+      - {gamma: 0.0, letters: [c, d]}
+    alpha_surface: {min: 0.02, max: 3.0, n: 91}
+    beta_surface: {min: 0.02, max: 3.0, n: 91}
+    beta_diagram: 2.0            # the text's pitchfork (theta, alpha) = (0, 1) at gamma = 0 needs beta = 2
+    alpha_diagram: {min: 0.01, max: 3.5, n: 700}
+  fig07:               # stiffness K(theta), Eq. (18); caption of Fig. 7
+    beta: 1.0
+    panels:
+      - {gamma: 0.0, letters: [a, b]}
+      - {gamma: 0.5, letters: [c, d]}
+    alpha_surface: {min: 0.1, max: 2.5, n: 49}
+    theta_surface_points: 120
+    theta_points: 720
+    alpha_curves: [0.5, 1.0, 1.5, 2.0, 2.5]
+    K_clip: [-3.0, 3.0]          # display range; the table keeps the true values
+  fig08:               # zero-stiffness set B0, Eq. (19); caption of Fig. 8
+    beta: 1.0
+    gamma_surface: [0.0, 1.6]    # the gamma range of the surface (a), drawn as level curves
+    gamma_levels: 17
+    theta_surface_points: 361    # the grids that are contoured for (a)
+    alpha_surface: {min: 0.02, max: 2.5, n: 249}
+    gamma_curves: [0.0, 0.5, 1.0, 1.5]
+    theta_trace_points: 721      # the grid that is contoured, then polished to |K| <= 1e-12
+    alpha_trace: {min: 0.02, max: 2.5, n: 497}
+  fig09:               # stiffness at the equilibria, Eqs. (20)-(22); caption of Fig. 9
+    gamma: 0.0
+    alpha_surface: {min: 0.02, max: 2.0, n: 81}
+    beta_surface: {min: 0.02, max: 2.0, n: 81}
+    alpha_curves: {min: 0.005, max: 2.0, n: 800}
+    beta_curves: [0.25, 0.5, 1.0, 1.5]
+  fig10:               # bifurcation sets B1, B2, Eq. (24), and regions I-IV; caption of Fig. 10
+    gamma_surface: [0.0, 1.0]    # the gamma window of the surfaces (a, b)
+    alpha_surface: {min: 0.02, max: 2.0, n: 81}
+    beta_surface: {min: 0.02, max: 2.0, n: 81}
+    plane_gammas: [0.0, 0.05]    # panels (c) and (d)
+    alpha_plane: {min: 0.01, max: 3.0, n: 300}
+    beta_plane: {min: 0.01, max: 3.0, n: 300}
+  fig15:               # amplitude-frequency surfaces of the Duffing approximation (44), Eqs. (46)-(49)
+    B: 1.0             # B = M0/Omega_n^2 (the paper: B = 1)
+    kappa: 1.0         # the paper: kappa = 1
+    epsilons: [-0.05, 0.0, 0.05, 0.5]   # panels (a)-(d)
+    xi: {min: 0.0, max: 0.5, n: 41}     # damping-ratio axis of the surfaces
+    s_max: 3.0         # frequency-ratio axis 0 .. s_max
+    A_max: 5.0         # amplitude axis 0 .. A_max (the surfaces are cut there; at xi = 0 the peak is infinite)
+    A_points: 120      # amplitude points per sheet and xi
+    slices_xi: [0.05, 0.1, 0.2]   # the xi of the slices (e)-(h) and of the printed overlays
+  fig11:               # p-q classification of singular points, Eqs. (25)-(31); caption of Fig. 11
+    sets:              # parameter points whose equilibria are placed on the p-q plane (M0 = 0)
+      - {alpha: 1.0, beta: 1.5, gamma: 0.0, kappa: 1.0, xi: 0.0}    # IV: saddles + centers
+      - {alpha: 1.0, beta: 1.5, gamma: 0.0, kappa: 1.0, xi: 0.1}    # IV, damped: foci
+      - {alpha: 1.0, beta: 1.5, gamma: 0.0, kappa: 1.0, xi: 2.0}    # IV, overdamped: nodes
+      - {alpha: 1.0, beta: 1.5, gamma: 0.5, kappa: 2.0, xi: 0.0}    # kappa = 2: printed (25) differs
+      - {alpha: 0.3, beta: 0.4, gamma: 0.0, kappa: 1.0, xi: 0.5}    # I: center at pi
+    portraits:         # panels (b)-(e): set index (from 0) and equilibrium label of Eq. (17)
+      - {set: 0, label: theta1}
+      - {set: 2, label: theta3}
+      - {set: 1, label: theta3}
+      - {set: 0, label: theta3}
+    window: 0.8        # half-width of each portrait in theta and omega
+    p_max: 4.5
+    q_range: [-2.0, 2.0]
+  ext_region_map:      # regions I-IV (dipteran.regions) over alpha-beta for several gamma
+    gammas: [-0.2, 0.0, 0.03, 0.05, 0.25, 1.0]
+    alpha: {min: 0.01, max: 3.0, n: 241}
+    beta: {min: 0.01, max: 3.0, n: 241}

@@ -159,6 +159,21 @@ def derived() -> dict[str, sp.Expr]:
         "K1": k0,                               # Eq. (21): K at theta = 0
         "K2": kpi,                              # K at theta = pi
         "K3": k3,                  # Eq. (22): K at theta_3,4
+        # K is linear in gamma: each zero set solved for gamma gives an explicit surface
+        "gamma_B0": _solve_gamma(stiffness),    # Eq. (19): K(theta) = 0
+        "gamma_B1": _solve_gamma(k0),           # Eq. (24) B1: K(0) = 0
+        "gamma_B2": _solve_gamma(kpi),          # Eq. (24) B2: K(pi) = 0
+        # trace p and determinant q of the full Jacobian (26), at omega = 0 for an equilibrium
+        "jacobian_trace": jac.trace(),
+        "jacobian_det": jac[0, 0] * jac[1, 1] - jac[0, 1] * jac[1, 0],
     }
+
+
+def _solve_gamma(expr: sp.Expr) -> sp.Expr:
+    """The one gamma that makes expr vanish (expr is linear in gamma)."""
+    roots = sp.solve(expr, gamma)
+    if len(roots) != 1:
+        raise AssertionError(f"expected one gamma root of {expr}, got {roots}")
+    return roots[0]
 
 

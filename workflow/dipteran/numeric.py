@@ -13,6 +13,7 @@ import numpy as np
 import sympy as sp
 
 from . import model
+from .params import NAMES, Params
 from .symbols import M0, Omega, T, alpha, beta, gamma, kappa, omega, phi, theta, xi
 
 ARGS = (theta, omega, T, alpha, beta, gamma, kappa, xi, M0, Omega, phi)
@@ -58,6 +59,25 @@ def evaluate(name: str, theta_values, p, omega_values=0.0, T_values=0.0) -> np.n
     th = np.asarray(theta_values, dtype=float)
     out = numpy_fn(name)(th, omega_values, T_values, *p.values())
     return np.broadcast_to(np.asarray(out, dtype=float), np.broadcast(th, omega_values).shape).copy()
+
+
+def evaluate_grid(name: str, theta_values, omega_values=0.0, T_values=0.0, **params) -> np.ndarray:
+    """numpy evaluation broadcast over theta and over arrays of parameters (e.g. an alpha-beta
+    grid); parameters not given take the defaults of Params, alpha and beta must be given."""
+    unknown = sorted(set(params) - set(NAMES))
+    if unknown or not {"alpha", "beta"} <= set(params):
+        raise ValueError(f"evaluate_grid({name!r}): parameters {sorted(params)}: unknown "
+                         f"{unknown}; alpha and beta are required; allowed: {list(NAMES)}")
+    vals = [np.asarray(params.get(n, getattr(Params, n, None)), dtype=float) for n in NAMES]
+    for n, v in zip(NAMES, vals):    # the rules of Params hold at the extremes of each array
+        for extreme in (v.min(), v.max()):
+            try:
+                Params(**{**{m: 1.0 for m in NAMES}, n: float(extreme)})
+            except ValueError as err:
+                raise ValueError(f"evaluate_grid({name!r}): {err}") from None
+    args = [np.asarray(theta_values, dtype=float), omega_values, T_values, *vals]
+    out = numpy_fn(name)(*args)
+    return np.broadcast_to(np.asarray(out, dtype=float), np.broadcast(*args).shape).copy()
 
 
 def evaluate_mp(name: str, theta_value, p, omega_value=0, T_value=0):

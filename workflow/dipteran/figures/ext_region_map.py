@@ -1,0 +1,48 @@
+"""Extension: the regions I-IV of `dipteran.regions` over the alpha-beta plane for several
+gamma, with the bifurcation sets B1, B2 (Eq. 24, derived) that bound them."""
+import matplotlib.pyplot as plt
+import numpy as np
+
+from .. import plotting
+from ..bifurcation import bifurcation_sets
+from ..regions import LABELS, region_map
+from . import parts
+
+SECTION = "Section 4: bifurcation"
+SET_STYLE = {"B1": dict(color="k", linewidth=1.4), "B2": dict(color="C0", linewidth=1.4)}
+
+
+def run(cfg: dict, out: dict):
+    a, b = parts.grid(cfg, "alpha"), parts.grid(cfg, "beta")
+    A, B = np.meshgrid(a, b)
+    gammas = cfg["gammas"]
+    ncol = min(3, len(gammas))
+    nrow = -(-len(gammas) // ncol)
+    frames = []
+    with plotting.style():
+        fig, axes = plt.subplots(nrow, ncol, figsize=(3.6 * ncol, 3.7 * nrow), squeeze=False)
+        for k, (ax, gamma) in enumerate(zip(axes.flat, gammas)):
+            letter = chr(ord("a") + k)
+            labels = region_map(A, B, gamma)
+            parts.region_image(ax, A, B, labels)
+            parts.label_regions(ax, A, B, labels)
+            for lab in LABELS:
+                sel = labels == lab
+                if sel.any():
+                    frames.append(plotting.tidy(letter, f"region:{lab}", A[sel], B[sel],
+                                                np.full(sel.sum(), gamma)))
+            for name, curves in bifurcation_sets(gamma, a, b).items():
+                for i, c in enumerate(curves):
+                    ax.plot(c[:, 0], c[:, 1], label=name if i == 0 else None, **SET_STYLE[name])
+                    frames.append(plotting.tidy(letter, f"{name}:branch{i}", c[:, 0], c[:, 1],
+                                                np.full(len(c), gamma)))
+            ax.set(xlabel=r"$\alpha$", ylabel=r"$\beta$", xlim=(a[0], a[-1]), ylim=(b[0], b[-1]),
+                   aspect="equal", title=rf"$\gamma={gamma:g}$")
+            if ax.get_legend_handles_labels()[0]:
+                ax.legend(loc="upper left", fontsize=6.5, framealpha=0.9)
+            plotting.panel_letter(ax, letter)
+        for ax in list(axes.flat)[len(gammas):]:
+            ax.set_visible(False)
+        fig.tight_layout()
+        plotting.save_figure(fig, out["png"], out["svg"])
+    return plotting.save_table(frames, out["csv"])

@@ -1,0 +1,169 @@
+"""Fig. 15: amplitude-frequency surfaces A_p(s, xi) of the Duffing approximation (44) for four
+epsilon, from the derived one-harmonic balance (dipteran.duffing), with the relation (47) and
+the backbone as printed; the multivalued (jump) region and each sheet's stability marked."""
+from __future__ import annotations
+
+import matplotlib.pyplot as plt
+import numpy as np
+from matplotlib.colors import Normalize
+
+from .. import duffing, plotting
+
+SECTION = "Section 5.2: forced response"
+SHEETS = ("lower", "upper")          # s_-(A) left of the backbone, s_+(A) right of it
+UNSTABLE_GREY = (0.78, 0.78, 0.78, 1.0)
+
+
+def _peak(xi, eps, kappa, B, A_max):
+    """The largest amplitude at damping xi (where the two sheets meet), capped at A_max."""
+    lo, hi = 1e-3, A_max
+    ok = lambda A: np.isfinite(duffing.frequencies(A, xi, eps, kappa, B)[1])
+    if ok(hi):
+        return hi
+    for _ in range(80):
+        mid = 0.5 * (lo + hi)
+        lo, hi = (mid, hi) if ok(mid) else (lo, mid)
+    return lo
+
+
+def _sheets(cfg, eps):
+    """Vertices (s, xi, A) of the two sheets over a (xi, t) grid, A clustered at the peak;
+    each sheet starts where it enters the box (s = 0 for the lower, s = s_max for the upper)."""
+    kappa, B, s_max, A_max = cfg["kappa"], cfg["B"], cfg["s_max"], cfg["A_max"]
+    xis = np.linspace(cfg["xi"]["min"], cfg["xi"]["max"], cfg["xi"]["n"])
+    t = np.sin(0.5 * np.pi * np.linspace(0, 1, cfg["A_points"]))
+    out = {}
+    for k, sheet in enumerate(SHEETS):
+        S, A = np.full((len(xis), len(t)), np.nan), np.full((len(xis), len(t)), np.nan)
+        for i, xi in enumerate(xis):
+            top = _peak(xi, eps, kappa, B, A_max)
+            edge = duffing.amplitudes(1e-9 if sheet == "lower" else s_max, xi, eps, kappa, B)
+            start = edge[0] if len(edge) else 1e-3
+            if start >= top:
+                continue
+            A[i] = start + (top - start) * t
+            S[i] = duffing.frequencies(A[i], xi, eps, kappa, B)[k]
+            S[i, 0] = 0.0 if sheet == "lower" else s_max      # the edge, exactly
+        S = np.where(S <= s_max, S, np.nan)
+        XI = np.broadcast_to(xis[:, None], S.shape)
+        out[sheet] = (S, XI, np.where(np.isfinite(S), A, np.nan))
+    return out
+
+
+def _multivalued(cfg, eps, n=121):
+    """Number of amplitudes of the derived relation on an (s, xi) grid (3: the jump region)."""
+    s = np.linspace(0.01, cfg["s_max"], n)
+    xis = np.linspace(cfg["xi"]["min"], cfg["xi"]["max"], n)
+    count = np.array([[len(duffing.amplitudes(sv, x, eps, cfg["kappa"], cfg["B"]))
+                       for sv in s] for x in xis])
+    return np.meshgrid(s, xis)[0], np.meshgrid(s, xis)[1], count
+
+
+def _curve(A, xi, eps, cfg, form):
+    """The response curve at one xi as a polyline (s, A, stable) through both sheets, NaN
+    where there is no solution (the line breaks there); A gets the peak amplitude added."""
+    if form == "derived":
+        A = np.union1d(A, [_peak(xi, eps, cfg["kappa"], cfg["B"], cfg["A_max"])])
+    lo, hi = duffing.frequencies(A, xi, eps, cfg["kappa"], cfg["B"], form)
+    s = np.concatenate([lo, hi[::-1]])
+    a = np.concatenate([A, A[::-1]])
+    s = np.where(s <= cfg["s_max"], s, np.nan)
+    st = duffing.stable(a, s, xi, eps, cfg["kappa"]) if form == "derived" else np.ones_like(s)
+    return s, a, np.asarray(st, bool) | ~np.isfinite(s)
+
+
+def _split_runs(x, y, flag):
+    """Consecutive runs of equal flag, each extended by one point so the pieces join."""
+    cuts = np.nonzero(np.diff(flag.astype(int)))[0] + 1
+    bounds = np.concatenate([[0], cuts, [len(x)]])
+    for a, b in zip(bounds[:-1], bounds[1:]):
+        yield x[a:min(b + 1, len(x))], y[a:min(b + 1, len(x))], bool(flag[a])
+
+
+def run(cfg: dict, out: dict):
+    kappa, B, s_max, A_max = cfg["kappa"], cfg["B"], cfg["s_max"], cfg["A_max"]
+    eps_list = cfg["epsilons"]
+    letters = "abcdefgh"
+    A_line = np.geomspace(1e-3, A_max, 1200)
+    A_bb = np.linspace(0, A_max, 300)
+    frames = []
+    norm = Normalize(0, A_max)
+    cmap = plt.get_cmap("viridis")
+    with plotting.style():
+        fig = plt.figure(figsize=(4.0 * len(eps_list), 7.6))
+        for j, eps in enumerate(eps_list):
+            la, lb = letters[j], letters[j + len(eps_list)]
+            # -- (a-d): the surfaces -----------------------------------------------------
+            ax = fig.add_subplot(2, len(eps_list), j + 1, projection="3d")
+            for sheet, (S, XI, A) in _sheets(cfg, eps).items():
+                st = duffing.stable(A, S, XI, eps, kappa) | ~np.isfinite(S)   # NaN: not drawn
+                colors = np.where(st[..., None], cmap(norm(np.nan_to_num(A))), UNSTABLE_GREY)
+                ax.plot_surface(S, XI, A, facecolors=colors, shade=False, linewidth=0,
+                                antialiased=False, rcount=S.shape[0], ccount=S.shape[1])
+                ok = np.isfinite(S)
+                frames.append(plotting.tidy(la, f"surface:{sheet}", S[ok], XI[ok], A[ok]))
+                bad = ok & ~st
+                frames.append(plotting.tidy(la, f"surface:{sheet}:unstable", S[bad], XI[bad],
+                                            A[bad]))
+            fa, fs, fx = duffing.fold_curve(np.linspace(0.05, A_max, 400), eps, kappa, B)
+            keep = (fs <= s_max) & (fx <= cfg["xi"]["max"]) & (fx >= cfg["xi"]["min"])
+            order = np.argsort(fa[keep])
+            ax.plot(fs[keep][order], fx[keep][order], fa[keep][order], "k-", lw=1.0, zorder=5)
+            frames.append(plotting.tidy(la, "fold", fs[keep][order], fx[keep][order],
+                                        fa[keep][order]))
+            Sg, Xg, count = _multivalued(cfg, eps)
+            if np.any(count == 3):
+                ax.contourf(Sg, Xg, (count == 3).astype(float), levels=[0.5, 1.5],
+                            zdir="z", offset=0.0, colors=["tab:red"], alpha=0.45)
+            frames.append(plotting.tidy(la, "multivalued", Sg, Xg, count))
+            for form, style in (("derived", dict(color="k", lw=1.0)),
+                                ("printed", dict(color="k", **plotting.PRINTED_STYLE))):
+                sb = duffing.backbone(A_bb, eps, kappa, form)
+                ok = np.isfinite(sb) & (sb >= 0) & (sb <= s_max)
+                ax.plot(sb[ok], np.zeros(ok.sum()) + cfg["xi"]["min"], A_bb[ok], **style)
+                frames.append(plotting.tidy(la, f"backbone:{form}", sb[ok], A_bb[ok]))
+            for xi, color in zip(cfg["slices_xi"], ("tab:red", "tab:orange", "tab:purple")):
+                s, a, _ = _curve(A_line, xi, eps, cfg, "printed47")
+                ax.plot(s, np.full_like(s, xi), a, color=color, **plotting.PRINTED_STYLE)
+            ax.set_xlim(0, s_max)
+            ax.set_ylim(cfg["xi"]["min"], cfg["xi"]["max"])
+            ax.set_zlim(0, A_max)
+            ax.set_xlabel("$s$")
+            ax.set_ylabel(r"$\xi$")
+            ax.set_zlabel("$A_p$")
+            ax.set_title(rf"$\varepsilon={eps:g}$, $B={B:g}$, $\kappa={kappa:g}$")
+            ax.view_init(elev=24, azim=-62)
+            plotting.panel_letter(ax, la)
+            # -- (e-h): slices at fixed xi ------------------------------------------------
+            ax = fig.add_subplot(2, len(eps_list), j + 1 + len(eps_list))
+            for xi, color in zip(cfg["slices_xi"], ("tab:red", "tab:orange", "tab:purple")):
+                s, a, st = _curve(A_line, xi, eps, cfg, "derived")
+                for k, (xs, ys, good) in enumerate(_split_runs(s, a, st)):
+                    ax.plot(xs, ys, color=color, lw=1.3 if good else 0.9,
+                            ls="-" if good else ":",
+                            label=rf"$\xi={xi:g}$ derived" if k == 0 else None)
+                ok = np.isfinite(s)
+                frames.append(plotting.tidy(lb, f"derived:xi={xi:g}", s[ok], a[ok],
+                                            st[ok].astype(float)))
+                s, a, _ = _curve(A_line, xi, eps, cfg, "printed47")
+                ax.plot(s, a, color=color, **plotting.PRINTED_STYLE,
+                        label=rf"$\xi={xi:g}$ as printed, Eq. (47)")
+                ok = np.isfinite(s)
+                frames.append(plotting.tidy(lb, f"printed47:xi={xi:g}", s[ok], a[ok]))
+            for form, style, lab in (("derived", dict(color="k", lw=0.9), "backbone, derived"),
+                                     ("printed", dict(color="k", **plotting.PRINTED_STYLE),
+                                      r"backbone as printed, $s=1+0.75\varepsilon a^2$")):
+                sb = duffing.backbone(A_bb, eps, kappa, form)
+                ok = np.isfinite(sb) & (sb >= 0) & (sb <= s_max)
+                ax.plot(sb[ok], A_bb[ok], label=lab, **style)
+            ax.set_xlim(0, s_max)
+            ax.set_ylim(0, A_max)
+            ax.set_xlabel("$s=\\Omega_0/\\Omega_n$")
+            ax.set_ylabel("$A_p$")
+            ax.set_title(rf"$\varepsilon={eps:g}$: slices; dotted = unstable (slow flow)")
+            if j == 1:
+                ax.legend(loc="upper right", ncol=1, fontsize=6)
+            plotting.panel_letter(ax, lb)
+        fig.tight_layout()
+        plotting.save_figure(fig, out["png"], out["svg"])
+    return plotting.save_table(frames, out["csv"])
