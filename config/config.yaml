@@ -97,3 +97,18 @@ figures:
     gammas: [-0.2, 0.0, 0.03, 0.05, 0.25, 1.0]
     alpha: {min: 0.01, max: 3.0, n: 241}
     beta: {min: 0.01, max: 3.0, n: 241}
+  ext_forced_response:  # forced response of the full model (10): 1-HB, H-HB, shooting, sweeps
+    cases:             # one row each; Omega: the sweep and continuation range of Omega0
+      - {name: prototype, alpha: 1.0, beta: 1.5, gamma: 0.0, kappa: 1.0, xi: 0.02, M0: 0.015,
+         well: theta3, Omega: {min: 0.6, max: 1.2}, max_periods: 1000}
+      - {name: prototype_escape, alpha: 1.0, beta: 1.5, gamma: 0.0, kappa: 1.0, xi: 0.02,
+         M0: 0.02, well: theta3, Omega: {min: 0.6, max: 1.2}, max_periods: 1000}
+      - {name: single_well, alpha: 2.5, beta: 1.0, gamma: 0.0, kappa: 1.0, xi: 0.05, M0: 0.03,
+         well: theta1, Omega: {min: 0.8, max: 1.2}, max_periods: 400}
+    sweep:             # brute-force sweeps: step in Omega0, strobe convergence, jump size (rad)
+      step: 0.005
+      tol: 1.0e-8
+      jump_threshold: 0.05
+    hb_tol: 1.0e-6     # H: the smallest with max |r(tau)| < hb_tol * M0 at the largest orbit
+    H_max: 40
+    ds_max: 0.01       # largest pseudo-arclength step (shooting and HB)

@@ -34,6 +34,11 @@ import numpy as np
 alpha, beta, gamma = 1.0, 1.5, 0.0           # the parameter point (paper's prototype beta = 1.5)
 alpha_sweep = np.linspace(0.05, 3.0, 119)    # alpha values of the bifurcation diagram
 gamma_sweep = [0.0, 0.5]                     # one diagram per gravity ratio gamma
+# Section 4: pitchforks, bifurcation sets, regions, linear stability
+beta_diagram = 2.0                           # beta of the classified bifurcation diagram
+gamma_plane = [0.0, 0.05, 0.5]               # one region map of the alpha-beta plane per gamma
+plane = np.linspace(0.01, 3.0, 151)          # alpha (= beta) grid of the region maps
+kappa, xi = 1.0, 0.1                         # inertia and damping ratio for the p-q plane
 
 # the repo is the first folder, from here upwards, that holds the Snakefile
 ROOT = next((d for d in [Path.cwd(), *Path.cwd().parents] if (d / "Snakefile").is_file()), None)
@@ -175,3 +180,88 @@ if audit_csv.is_file():
 else:
     print(f"{audit_csv} is missing: run the pipeline (snakemake results/tables/equation_audit.csv) "
           f"to write it; skipping the audit table.")
+
+# %% [markdown]
+# ## Section 4: the region of the parameter point, and its structure
+#
+# `D.region(p)` names the region (I–IV, or B1/B2 exactly on a bifurcation set) and returns the
+# equilibrium structure it was read from: IV = double well (centers $\theta_{3,4}$),
+# I = single well at $\pi$, II/III = single well at 0 with $\alpha > \beta$ / $\alpha < \beta$.
+
+# %%
+r = D.region(p)
+print(f"region {r.label}: centers {r.centers}, saddles {r.saddles}, degenerate {r.degenerate}")
+print(f"K(0) = {r.K1:.6g}, K(pi) = {r.K2:.6g}")
+
+# %% [markdown]
+# ## Pitchforks located and classified
+#
+# `dipteran.bifurcation.pitchforks` finds where the moment and the stiffness vanish together on a
+# line through parameter space (here: $\alpha$ at $\beta$ = `beta_diagram`) and classifies each
+# from the cubic Taylor coefficient $C$ of $M_s$: $C > 0$ is supercritical (the new pair are
+# centers). The diagram marks them on the equilibria of `D.equilibria`.
+
+# %%
+from dipteran.bifurcation import bifurcation_sets, pitchforks
+
+fig, axes = plt.subplots(1, len(gamma_sweep), figsize=(5 * len(gamma_sweep), 3.8),
+                         sharey=True, squeeze=False)
+for ax, g in zip(axes[0], gamma_sweep):
+    points = [(a, e.theta, e.kind) for a in alpha_sweep
+              for e in D.equilibria(D.Params(float(a), beta_diagram, g))]
+    sweep = pd.DataFrame(points, columns=["alpha", "theta", "kind"])
+    for kind, rows in sweep.groupby("kind"):
+        ax.plot(rows.alpha, rows.theta, ls="none", ms=3, label=kind, **MARK[kind])
+    found = pitchforks(D.Params(1.0, beta_diagram, g), "alpha", alpha_sweep[0], alpha_sweep[-1])
+    for f in found:
+        ax.plot([f.value], [f.theta], marker="*", ms=12, mfc="C1", mec="k", ls="none")
+    ax.set(xlabel=r"$\alpha$", title=rf"$\beta={beta_diagram:g},\ \gamma={g:g}$")
+    ax.set_yticks(*TICKS)
+    ax.legend(fontsize="small")
+    display(pd.DataFrame([dict(gamma=g, set=f.set, theta=f.theta, alpha=f.value, cubic=f.cubic,
+                               criticality=f.criticality, pair=f.pair_side) for f in found]))
+axes[0, 0].set_ylabel(r"equilibrium $\theta$")
+fig.tight_layout()
+plt.show()
+
+# %% [markdown]
+# ## Bifurcation sets and regions in the $\alpha$–$\beta$ plane
+#
+# B1 ($K(0) = 0$) and B2 ($K(\pi) = 0$), derived (the printed B2 of Eq. 24 has $-\gamma$),
+# over the region map `dipteran.regions.region_map`; the star is the parameter point above
+# (when its $\gamma$ is one of `gamma_plane`).
+
+# %%
+from dipteran.regions import region_map
+
+COLORS = {"I": "#cfe3f3", "II": "#f6dcc0", "III": "#e4d4ee", "IV": "#d3ecd0", "B1": "k", "B2": "k"}
+A, B = np.meshgrid(plane, plane)
+fig, axes = plt.subplots(1, len(gamma_plane), figsize=(4.2 * len(gamma_plane), 4), squeeze=False)
+for ax, g in zip(axes[0], gamma_plane):
+    labels = region_map(A, B, g)
+    for lab in np.unique(labels):
+        sel = labels == lab
+        ax.plot(A[sel], B[sel], ls="none", marker="s", ms=2, color=COLORS[lab], label=lab)
+    for name, curves in bifurcation_sets(g, plane, plane).items():
+        for c in curves:
+            ax.plot(c[:, 0], c[:, 1], color="k" if name == "B1" else "C0", lw=1.5)
+    if g == gamma:
+        ax.plot([alpha], [beta], marker="*", ms=12, mfc="C3", mec="k")
+    ax.set(xlabel=r"$\alpha$", ylabel=r"$\beta$", title=rf"$\gamma={g:g}$", aspect="equal")
+    ax.legend(fontsize="small", markerscale=3, loc="upper left")
+fig.tight_layout()
+plt.show()
+
+# %% [markdown]
+# ## Linear stability: the equilibria on the $p$–$q$ plane
+#
+# `dipteran.stability.linearize` evaluates the derived Jacobian of the damped system (10) at each
+# equilibrium ($p = \mathrm{tr}\,J$, $q = \det J = K/\kappa$; Eqs. 25–27 print it without
+# $\kappa$). With damping, $p$ stays 0 at $\theta = 0, \pi$.
+
+# %%
+from dipteran.stability import linearize
+
+lin = linearize(D.Params(alpha, beta, gamma, kappa=kappa, xi=xi))
+display(pd.DataFrame([dict(label=l.equilibrium.label, theta=l.equilibrium.theta, p=l.trace,
+                           q=l.det, Delta=l.discriminant, kind=l.kind) for l in lin]))

@@ -279,7 +279,7 @@ def _orbit(p, pen, theta0, omega0, th0, H, kinetic, tol):
     inside = [c for c in _window(p, lo, hi) if lo < c[0] < hi]
     inner_saddles = [c for c in inside if c[1] == "saddle"]
     kind = "cross-well" if inner_saddles else "in-well"
-    T = 2 * _integral(pen, H, lo, hi, [c[0] for c in inside], ends=(True, True))
+    T = 2 * travel_time(pen, H, lo, hi, [c[0] for c in inside], ends=(True, True))
     passages = [(_saddle(pen, c), 1) for c in (bar_lo, bar_hi)]
     passages += [(_saddle(pen, c), 2) for c in inner_saddles]
     return FreeOrbit(theta0, omega0, float(H), kind, float(T), (float(lo), float(hi)),
@@ -303,7 +303,7 @@ def _rotation(p, pen, theta0, omega0, th0, H):
     inside = [c for c in _window(p, start[0], start[0] + 2 * mpmath.pi)]
     inside = [c for c in inside if start[0] < c[0] < start[0] + 2 * mpmath.pi]
     pts = [start[0]] + [c[0] for c in inside] + [start[0] + 2 * mpmath.pi]
-    T = _integral(pen, H, pts[0], pts[-1], pts[1:-1], ends=(False, False))
+    T = travel_time(pen, H, pts[0], pts[-1], pts[1:-1], ends=(False, False))
     passages = [(_saddle(pen, start), 1)] + [(_saddle(pen, c), 1) for c in inside
                                             if c[1] == "saddle"]
     return FreeOrbit(theta0, omega0, float(H), "rotation", float(T), None, _merge(passages))
@@ -323,9 +323,11 @@ def _merge(passages):
     return tuple((s, n) for s, n in out.values())
 
 
-def _integral(pen, H, lo, hi, breaks, ends):
-    """integral_lo^hi sqrt(kappa) dtheta / sqrt(2 (H - PEN)), split at `breaks`; ends[i]:
-    lo (hi) is a turning point, where theta = lo + u^2 (hi - u^2) removes the singularity."""
+def travel_time(pen, H, lo, hi, breaks=(), ends=(True, True)):
+    """integral_lo^hi sqrt(kappa) dtheta / sqrt(2 (H - V(theta))) at DPS digits (mpmath), split
+    at `breaks` (put the critical points of V there); ends[i]: lo (hi) is a turning point,
+    V = H, where theta = lo + u^2 (hi - u^2) removes the inverse-square-root singularity.
+    pen: V(theta) callable with .moment(theta) = V'(theta) and .kappa (see _Potential)."""
     pts = [lo] + sorted(breaks) + [hi]
     tiny = mpmath.mpf(10) ** (-DPS // 2)
     total = mpmath.mpf(0)
@@ -393,6 +395,82 @@ def separatrix_log_slope(p: Params, orb: FreeOrbit) -> tuple[float, float]:
         raise ValueError(f"separatrix_log_slope: saddle(s) {bad} of {p} are degenerate or a "
                          f"cusp: the period does not grow logarithmically there")
     return H_s, float(sum(n * np.sqrt(p.kappa / abs(s.stiffness)) for s, n in near))
+
+
+# -- backbones ------------------------------------------------------------------------------
+@dataclass(frozen=True)
+class Branch:
+    """One branch of the free-vibration backbone: orbits of one kind over an energy band
+    (lo, hi) between the bottom of a well / separatrix levels; `limit` is the small-amplitude
+    point (amplitude 0, Omega_n = sqrt(K/kappa)) of an in-well branch, else None."""
+
+    kind: str
+    band: tuple[float, float]
+    orbits: tuple[FreeOrbit, ...]
+    limit: tuple[float, float] | None = None
+
+    @property
+    def energy(self) -> np.ndarray:
+        return np.array([o.energy for o in self.orbits])
+
+    @property
+    def amplitude(self) -> np.ndarray:
+        return np.array([o.amplitude for o in self.orbits])
+
+    @property
+    def frequency(self) -> np.ndarray:
+        return np.array([o.frequency for o in self.orbits])
+
+
+def _fractions(n: int, closest: float, low: bool, high: bool) -> np.ndarray:
+    """n fractions in (0, 1), evenly spread, plus logarithmic clusters towards the ends at a
+    separatrix (low / high), down to `closest`."""
+    k = max(2, int(np.ceil(-np.log10(closest))))
+    t = list(np.linspace(0, 1, n + 2)[1:-1])
+    cluster = list(np.logspace(-k, -1, k))
+    t += cluster if low else [1e-3, 1e-2]
+    t += [1 - c for c in cluster] if high else []
+    return np.unique(np.clip(t, closest, 1 - closest))
+
+
+def backbones(p: Params, points: int = 12, closest: float = 1e-6,
+              rotation_span: float = 1.0) -> list[Branch]:
+    """Every branch of the amplitude-frequency backbone of the free motion of p, each from the
+    exact period: in-well for each center (one of a symmetric pair) up to the lowest separatrix
+    level above it; cross-well between two separatrix levels; rotation above the highest,
+    up to rotation_span * (H_top - H_min) above it.  Energies cluster logarithmically at the
+    separatrix ends, down to the relative distance `closest`."""
+    with mpmath.workdps(DPS):
+        pen = _Potential(p)
+        crit = _critical(p)
+        levels = separatrix_energies(p)
+        out = []
+        centers = [(th, e) for th, kind, e in crit if kind == "center" and th >= 0]
+        E_min = min(float(pen(th)) for th, _ in centers)
+        for th_c, e in centers:
+            E_c = float(pen(th_c))
+            top = min(L for L in levels if L > E_c)
+            orbits = tuple(orbit(p, float(th_c), _speed(p, t * (top - E_c)))
+                           for t in _fractions(points, closest, False, True))
+            limit = None if e.degenerate else (0.0, float(np.sqrt(e.stiffness / p.kappa)))
+            out.append(Branch("in-well", (E_c, top), orbits, limit))
+        saddle_at = {round(s.energy, 12): s.theta for s in saddles(p)}
+        for lo, hi in zip(levels[:-1], levels[1:]):
+            th_s = saddle_at[round(lo, 12)]
+            orbits = tuple(orbit(p, th_s, _speed(p, t * (hi - lo)))
+                           for t in _fractions(points, closest, True, True))
+            out.append(Branch("cross-well", (lo, hi), orbits))
+        top = levels[-1]
+        span = rotation_span * (top - E_min)
+        orbits = tuple(orbit(p, saddle_at[round(top, 12)], _speed(p, t * span))
+                       for t in _fractions(points, closest, True, False))
+        out.append(Branch("rotation", (top, top + span), orbits))
+    return out
+
+
+def _speed(p: Params, kinetic: float) -> float:
+    """omega with kappa omega^2/2 = kinetic."""
+    return float(np.sqrt(2 * kinetic / p.kappa))
 
 
 # -- trajectories ---------------------------------------------------------------------------

@@ -27,9 +27,17 @@ class Path:
 
 def tangent(jac: np.ndarray, previous: np.ndarray | None) -> np.ndarray:
     """Unit null vector of the n x (n+1) Jacobian, oriented along `previous` (or with
-    increasing lambda if previous is None)."""
-    _, _, vt = np.linalg.svd(jac)
-    t = vt[-1]
+    increasing lambda if previous is None): the bordered system [J; previous] t = [0; 1],
+    or the last right singular vector where that is singular (and at the start)."""
+    t = None
+    if previous is not None:
+        try:
+            t = np.linalg.solve(np.vstack([jac, previous]), np.eye(len(previous))[-1])
+        except np.linalg.LinAlgError:
+            t = None
+    if t is None or not np.all(np.isfinite(t)):
+        t = np.linalg.svd(jac)[2][-1]
+    t = t / np.linalg.norm(t)
     ref = previous if previous is not None else np.eye(len(t))[-1]
     return t if t @ ref >= 0 else -t
 

@@ -68,7 +68,10 @@ def document() -> str:
                _eq("K_2 = K(\\pi)", dv["K2"]) + _eq("K_{3,4} = K(\\theta_{3,4})", dv["K3"]))
     out.append("Bifurcation sets (Eq. 24): pitchforks where an equilibrium's stiffness "
                "vanishes,\n$B_1: K_1 = 0$ (at $\\theta = 0$), $B_2: K_2 = 0$ (at "
-               "$\\theta = \\pi$); there $c_3 = \\pm 1$ and $\\theta_{3,4}$ are born.\n\n")
+               "$\\theta = \\pi$); there $c_3 = \\pm 1$ and $\\theta_{3,4}$ are born. $K$ is "
+               "linear in $\\gamma$, so each set is a graph (and so is $B_0$, Eq. 19):\n" +
+               _eq("\\gamma_{B_1}", dv["gamma_B1"]) + _eq("\\gamma_{B_2}", dv["gamma_B2"]) +
+               _eq("\\gamma_{B_0}", dv["gamma_B0"]))
     out.append("Jacobian of system (10) (Eq. 25 at $\\xi = M_0 = 0$):\n" +
                _eq("J", dv["jacobian"]))
     out.append("Conservative Jacobian at an equilibrium (Eq. 25), characteristic polynomial "

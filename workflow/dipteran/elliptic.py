@@ -34,6 +34,7 @@ ellipk, ellipf), accurate as m -> 1, where scipy.special.ellipj is not.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import lru_cache
 
 import mpmath
 import numpy as np
@@ -360,6 +361,7 @@ class PrintedForm:
         return _printed_fn(self.number)(T, self.theta0, self.k)
 
 
+@lru_cache(maxsize=None)
 def _printed_fn(number: str):
     """theta(T, theta_0, k) of the printed part '<number>.theta', lambdified (sn, cn, dn by
     `_jacobi`)."""

@@ -153,11 +153,12 @@ def forced_response(p: Params, well: str, Omega_range, step: float = 0.005,
     # 3. shooting from both ends of the range (the second is skipped if the first reached it)
     first = _continue_from(p, down.y0[0], lo, hi, -1.0, ds_max)
     ones = [first]
-    if not (abs(first.values[-1] - lo) < 1e-9 and np.max(np.abs(first.y0[-1] - up.y0[0])) < 1e-6):
-        ones.append(_continue_from(p, up.y0[0], lo, hi, +1.0, ds_max))
+    low = forced.periodic_orbit(p.replace(Omega=lo), up.y0[0])
+    if not (abs(first.values[-1] - lo) < 1e-9 and np.max(np.abs(first.y0[-1] - low.y0)) < 1e-6):
+        ones.append(_continue_from(p, low.y0, lo, hi, +1.0, ds_max))
     branches = ones + [b2 for b in ones for b2 in _period_doubled(b, lo, hi, ds_max)]
     # 2. H-harmonic balance: H from the convergence test at the largest 1T orbit, then
-    #    continued along each 1T branch from its first point
+    #    continued along each 1T branch from its first point (steps up to 2 ds_max)
     k = int(np.argmax(first.fundamental))
     q = first.params_at(k)
     H, _, decay = harmonic_balance.converged_harmonics(
@@ -166,8 +167,8 @@ def forced_response(p: Params, well: str, Omega_range, step: float = 0.005,
     for b in ones:
         q0 = b.params_at(0)
         start = harmonic_balance.solve(q0, H, shooting_coefficients(q0, b.y0[0], H))
-        hb.append(harmonic_balance.continue_hb(q0, H, start, (lo, hi), ds=ds_max / 2,
-                                               ds_max=ds_max,
+        hb.append(harmonic_balance.continue_hb(q0, H, start, (lo, hi), ds=ds_max,
+                                               ds_max=2 * ds_max,
                                                direction=np.sign(b.values[1] - b.values[0])))
     # 1. one-harmonic balance of the Duffing fit
     A = np.linspace(1e-3, 1.5 * max(np.max(b.fundamental) for b in ones), 1500)

@@ -16,6 +16,7 @@ problem of the linearisation in the same Fourier basis).
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import lru_cache
 
 import numpy as np
 
@@ -37,8 +38,13 @@ def _check(p: Params, H):
         raise ValueError(f"H = {H!r}: must be an integer number of harmonics in 1..200")
 
 
+@lru_cache(maxsize=32)
+def _aft(H: int, N: int | None = None) -> "_AFT":
+    return _AFT(H, N)
+
+
 class _AFT:
-    """Basis, time samples and the derived terms for one H."""
+    """Basis, time samples and the derived terms for one H (build through _aft: cached)."""
 
     def __init__(self, H: int, N: int | None = None):
         self.H, self.N = H, N or samples(H)
@@ -110,7 +116,7 @@ class HBSolution:
 
 def coefficients(theta_fn, H: int) -> np.ndarray:
     """Coefficients (c0, a1, b1, ..., aH, bH) of the 2 pi-periodic theta_fn(tau) (sampled)."""
-    aft = _AFT(H)
+    aft = _aft(H)
     return aft.project(np.asarray(theta_fn(aft.tau), float))
 
 
@@ -137,7 +143,7 @@ def solve(p: Params, H: int, guess, tol: float = 1e-11, max_iter: int = 50) -> H
     guess: coefficients (any length; padded to H) or a previous HBSolution."""
     _check(p, H)
     z = pad(np.asarray(getattr(guess, "z", guess), float), H)
-    aft = _AFT(H)
+    aft = _aft(H)
     R, J = aft.residual(z, p)
     norm = np.max(np.abs(R))
     for it in range(1, max_iter + 1):
@@ -160,7 +166,7 @@ def time_residual(p: Params, z: np.ndarray, n_fine: int = 4096) -> float:
     """max |r(tau)| of the truncated series on a fine grid (the equation error, not only its
     projection on the kept harmonics): the a-posteriori check of the truncation."""
     H = (len(z) - 1) // 2
-    aft = _AFT(H, N=n_fine)
+    aft = _aft(H, n_fine)
     th, th1, th2, C, _, M, _ = aft.terms(z, p)
     r = p.kappa * p.Omega**2 * th2 + C * p.Omega * th1 + M - p.M0 * np.sin(aft.tau + p.phi)
     return float(np.max(np.abs(r)))
@@ -181,13 +187,17 @@ def converged_harmonics(p: Params, guess, tol: float = 1e-6, H_max: int = 64):
                        f"{tol:g} x M0 at H = {H_max}")
 
 
-def hill_multipliers(p: Params, z: np.ndarray) -> np.ndarray:
+def hill_multipliers(p: Params, z: np.ndarray, H_hill: int | None = None) -> np.ndarray:
     """Floquet multipliers of the HB orbit z by Hill's method: perturbations
     e^(lambda T) sum_k q_k e^(i k tau) of the linearisation kappa d'' + C d' + (C_theta
-    theta_T + K) d = 0 give a quadratic eigenvalue problem in lambda; the two exponents with
-    the smallest |Im lambda| (the best-resolved copies) give mu = exp(lambda 2 pi/Omega0)."""
-    H = (len(z) - 1) // 2
-    aft = _AFT(H, N=samples(2 * H))
+    theta_T + K) d = 0 give a quadratic eigenvalue problem in lambda.  Each exponent appears
+    with copies shifted by i k Omega0; the two distinct ones of smallest |Im lambda| (the
+    best-resolved copies, Lazarus & Thomas 2010) give mu = exp(lambda 2 pi/Omega0).
+    H_hill: harmonics of the perturbation (default min(H, 12); the coefficients of the
+    linearisation are resolved from the full H-harmonic orbit)."""
+    H_orbit = (len(z) - 1) // 2
+    H = min(H_orbit, 12) if H_hill is None else int(H_hill)
+    aft = _aft(H_orbit, samples(2 * max(H, H_orbit)))
     th, th1, _, C, dC, _, dM = aft.terms(z, p)
     W = p.Omega
     g = dC * W * th1 + dM                       # coefficient of the displacement
@@ -201,15 +211,18 @@ def hill_multipliers(p: Params, z: np.ndarray) -> np.ndarray:
 
     Cm, Gm = toeplitz(C), toeplitz(g)
     D = np.diag(1j * k * W)                     # d/dT on e^(i k tau)
-    K2 = p.kappa * np.eye(n)
-    K1 = 2 * p.kappa * D + Cm
+    K1 = 2 * p.kappa * D + Cm                   # kappa lambda^2 + K1 lambda + K0 = 0
     K0 = p.kappa * D @ D + Cm @ D + Gm
-    # companion linearisation: [0 I; -K2^-1 K0, -K2^-1 K1]
-    Z, I = np.zeros((n, n)), np.eye(n)
+    Z, I = np.zeros((n, n)), np.eye(n)          # companion linearisation
     A = np.block([[Z, I], [-K0 / p.kappa, -K1 / p.kappa]])
     lam = np.linalg.eigvals(A)
-    best = lam[np.argsort(np.abs(lam.imag))[:2]]
-    return np.exp(best * 2 * np.pi / W)
+    mu = np.exp(lam * 2 * np.pi / W)
+    order = np.argsort(np.abs(lam.imag))
+    # the second pick must not be a copy of the first (a real negative multiplier has two
+    # copies, Im lambda = +-Omega0/2, equally centred)
+    second = next((j for j in order[1:] if abs(mu[j] - mu[order[0]]) > 1e-8 * (1 + abs(mu[j]))),
+                  order[1])
+    return mu[[order[0], second]]
 
 
 @dataclass(frozen=True)
@@ -238,7 +251,7 @@ def continue_hb(p: Params, H: int, start, Omega_range, ds: float = 0.02,
     _check(p, H)
     lo, hi = check_range(Omega_range, "Omega_range")
     sol = start if isinstance(start, HBSolution) and start.H == H else solve(p, H, start)
-    aft = _AFT(H)
+    aft = _aft(H)
 
     def residual(y):
         if not y[-1] > 0:                  # outside the parameter's domain: a failed step

@@ -157,6 +157,17 @@ def _state(y0, name="y0"):
     return y
 
 
+def _refuse_cusp(pars, y):
+    """alpha = beta: the spring length vanishes at theta = 0 (mod 2 pi), where the moment jumps
+    and the generated RHS is 0/0; starting exactly there is refused (crossing it is fine)."""
+    at_cusp = (pars[:, 0] == pars[:, 1]) & (np.mod(y[:, 0], 2 * np.pi) == 0.0)
+    if np.any(at_cusp):
+        i = int(np.argmax(at_cusp))
+        raise ValueError(f"y0 (row {i}): theta0 = {y[i, 0]} with alpha = beta = {pars[i, 0]} "
+                         f"starts where the spring length vanishes and the moment jumps from "
+                         f"+beta to -beta (statics.cusp_limits); start at theta0 != 0 mod 2 pi")
+
+
 def _events(events, method):
     events = tuple(events or ())
     for e in events:
@@ -216,11 +227,14 @@ def simulate(p: Params, y0, t_end, t_eval=None, method="dop853", rtol=1e-10, ato
     tol = _tolerances(method, rtol, atol, dt, t0, t_end)
     ev = _events(events, method)
     par = np.array(p.values())
+    _refuse_cusp(par[None], y[None])
     ys = _start(y, tangent)
     if method == "rk4":
         grid = _rk4_grid(t0, t_end, te, tol)
         out = np.empty((grid.size, ys.size))
         steps = kernels.rk4(ys, par, grid, tol, out)
+        if not np.all(np.isfinite(out)):
+            raise RuntimeError(f"simulate: {kernels.STATUS[kernels.NOT_FINITE]}")
         t_out, y_out, n_out, crossings, nfev = grid, out, grid.size, (), 4 * steps
         if te is not None and te[0] != t0:
             t_out, y_out = grid[1:], out[1:]
@@ -283,6 +297,8 @@ def simulate_ensemble(params, y0s, t_end, t_eval=None, method="rk4", rtol=1e-10,
     if len(pars) not in (1, n) or len(y) not in (1, n):
         raise ValueError(f"params ({len(pars)} rows) and y0s ({len(y)} rows): must have the "
                          f"same number of rows, or one of them a single row")
+    _refuse_cusp(pars if len(pars) == n else np.broadcast_to(pars, (n, len(NAMES))),
+                 y if len(y) == n else np.broadcast_to(y, (n, 2)))
     # writable copies: numba types read-only arrays apart and would compile the kernels again
     pars = np.array(np.broadcast_to(pars, (n, len(NAMES))))
     ys = np.array(np.broadcast_to(_start(y, tangent), (n, 6 if tangent else 2)))
@@ -294,11 +310,13 @@ def simulate_ensemble(params, y0s, t_end, t_eval=None, method="rk4", rtol=1e-10,
         out = np.empty((n, grid.size, ys.shape[1]))
         steps = kernels.rk4_ensemble(ys, pars, grid, tol, out)
         out = out if te[0] == t0 else out[:, 1:]
+        finite = np.isfinite(out).all(axis=(1, 2))
+        out[~finite] = np.nan
+        status = np.where(finite, kernels.OK, kernels.NOT_FINITE)
         y_out, Phi = _split(out, tangent)
         y_fin, Phi_fin = _split(out[:, -1], tangent)
         return Ensemble(t=te, y=y_out, Phi=Phi, t_final=np.full(n, t_end), y_final=y_fin,
-                        Phi_final=Phi_fin, events=(), status=np.zeros(n, np.int64),
-                        nfev=int(4 * steps))
+                        Phi_final=Phi_fin, events=(), status=status, nfev=int(4 * steps))
     max_events = int(_number("max_events", max_events, positive=True))
     max_steps = int(_number("max_steps", max_steps, positive=True))
     n_ev, dim = len(ev[0]), ys.shape[1]

@@ -40,8 +40,9 @@ class Jump:
 @dataclass(frozen=True)
 class Sweep:
     """One sweep: per step Omega0, the settled stroboscopic state y0 (n, 2), the transient
-    periods integrated, settled flags, the detected period multiple m (0: unsettled), half
-    peak-to-peak, fundamental amplitude and mean of theta; the jumps."""
+    periods integrated, settled flags, the detected period multiple m (0: unsettled), the
+    last stroboscopic change |y_k - y_(k-1)|, half peak-to-peak, fundamental amplitude, mean,
+    min and max of theta; the jumps."""
 
     p: Params
     direction: str
@@ -50,6 +51,7 @@ class Sweep:
     periods: np.ndarray
     settled: np.ndarray
     period_multiple: np.ndarray
+    strobe_change: np.ndarray
     half_p2p: np.ndarray
     fundamental: np.ndarray
     mean: np.ndarray
@@ -63,7 +65,8 @@ class Sweep:
 def settle(p: Params, y0, tol: float, max_periods: int, max_multiple: int = 4,
            chunk: int = 20):
     """Integrate period by period from y0 until the stroboscopic points repeat (criterion in
-    the module docstring).  Returns (state, periods integrated, m; m = 0 if unsettled)."""
+    the module docstring).  Returns (state, periods integrated, m, |y_k - y_(k-1)| at the
+    end); m = 0 if unsettled."""
     T = 2 * np.pi / p.Omega
     y, pts, n = np.asarray(y0, float), [np.asarray(y0, float)], 0
     while n < max_periods:
@@ -80,8 +83,8 @@ def settle(p: Params, y0, tol: float, max_periods: int, max_multiple: int = 4,
             # a genuine m T orbit: its points are apart (a transient that alternates in
             # sign would pass the m = 2 test before the m = 1 test)
             if all(gap(1, d) > np.sqrt(tol) for d in range(1, m) if m % d == 0):
-                return y, n, m
-    return y, n, 0
+                return y, n, m, gap(1, 1)
+    return y, n, 0, gap(1, 1)
 
 
 def frequency_sweep(p: Params, Omegas, y0, tol: float = 1e-8, max_periods: int = 1000,
@@ -109,15 +112,15 @@ def frequency_sweep(p: Params, Omegas, y0, tol: float = 1e-8, max_periods: int =
     rows = []
     for w in Om:
         q = p.replace(Omega=float(w))
-        y, n, m = settle(q, y, tol, max_periods)
+        y, n, m, change = settle(q, y, tol, max_periods)
         s = summarize(q, y, max(m, 1))
-        rows.append((y.copy(), n, m, s.half_p2p, s.fundamental, s.mean, s.theta_min,
+        rows.append((y.copy(), n, m, change, s.half_p2p, s.fundamental, s.mean, s.theta_min,
                      s.theta_max))
-    Y, n, m, hp, fu, mean, tmin, tmax = (np.array(c) for c in zip(*rows))
+    Y, n, m, change, hp, fu, mean, tmin, tmax = (np.array(c) for c in zip(*rows))
     jumps = tuple(Jump(int(i), float(Om[i - 1]), float(Om[i]), float(fu[i - 1]), float(fu[i]),
                        float(mean[i - 1]), float(mean[i]))
                   for i in range(1, len(Om))
                   if abs(fu[i] - fu[i - 1]) > jump_threshold
                   or abs(mean[i] - mean[i - 1]) > jump_threshold)
-    return Sweep(p, "up" if d[0] > 0 else "down", Om, Y, n, m > 0, m, hp, fu, mean, tmin, tmax,
-                 jumps, tol, max_periods)
+    return Sweep(p, "up" if d[0] > 0 else "down", Om, Y, n, m > 0, m, change, hp, fu, mean,
+                 tmin, tmax, jumps, tol, max_periods)

@@ -96,8 +96,17 @@ def _portrait(ax, sets, lins, por, window, letter):
     V = evaluate_grid("rhs_omega", TH, OM, **kw)
     ax.streamplot(TH, OM, U, V, density=0.9, color="0.35", linewidth=0.7, arrowsize=0.7)
     ax.plot([th0], [0.0], marker="o", ms=6, mfc="C3", mec="k", zorder=4)
+    frames = []
+    for i, lam in enumerate(lin.eigenvalues):      # real eigenvalues: eigenvectors (1, lambda)
+        if lam.imag == 0:
+            s = np.linspace(-window, window, 3) / np.hypot(1.0, lam.real)
+            ax.plot(th0 + s, lam.real * s, color=f"C{i}", linewidth=1.3,
+                    label=rf"$(1, \lambda_{i + 1})$, $\lambda_{i + 1}={lam.real:.3g}$")
+            frames.append(plotting.tidy(letter, f"eigenvector:{lam.real!r}", th0 + s, lam.real * s))
+    if frames:
+        ax.legend(loc="lower right", fontsize=6)
     ax.set(xlim=(th[0], th[-1]), ylim=(om[0], om[-1]), xlabel=r"$\theta$", ylabel=r"$\omega$",
            title=f"{lin.kind}: {lin.equilibrium.label}, set {por['set']}\n"
                  rf"$p={lin.trace:.3g},\ q={lin.det:.3g}$")
-    return [plotting.tidy(letter, "field", TH, OM, np.hypot(U, V)),
-            plotting.tidy(letter, f"equilibrium:{lin.kind}", [th0], [0.0])]
+    return frames + [plotting.tidy(letter, "field", TH, OM, np.hypot(U, V)),
+                     plotting.tidy(letter, f"equilibrium:{lin.kind}", [th0], [0.0])]

@@ -1,5 +1,5 @@
 """Fig. 12: free vibration of the full model (11) for three initial conditions, integrated, with
-the printed elliptic forms (34), (35) beside it (dashed, as printed)."""
+the printed elliptic forms (34), (35) beside its angle history (dashed, as printed)."""
 import matplotlib.pyplot as plt
 import numpy as np
 
@@ -52,14 +52,10 @@ def run(cfg: dict, out: dict):
                 continue
             form = printed_solution(number, p, *ic)
             th_p = form.theta(T)
-            om_p = np.gradient(th_p, T)          # d/dT of the printed theta (central differences)
             lab = f"as printed, Eq. ({number}), k = {form.k:.3g}"
-            axp.plot(th_p, om_p, color=color, **plotting.PRINTED_STYLE)
             axt.plot(T, th_p, color=color, label=lab, **plotting.PRINTED_STYLE)
-            axw.plot(T, om_p, color=color, **plotting.PRINTED_STYLE)
-            pname = f"as printed, Eq. ({number}):{ic[0]:g},{ic[1]:g}"
-            frames += [plotting.tidy("b", pname, th_p, om_p), plotting.tidy("c", pname, T, th_p),
-                       plotting.tidy("d", pname, T, om_p)]
+            frames.append(plotting.tidy("c", f"as printed, Eq. ({number}):{ic[0]:g},{ic[1]:g}",
+                                        T, th_p))
         ax3.set(xlabel=r"$T$", ylabel=r"$\theta$", zlabel=r"$\omega$", title="full model")
         ax3.view_init(elev=22, azim=-58)
         plotting.panel_letter(ax3, "a")
@@ -69,8 +65,8 @@ def run(cfg: dict, out: dict):
         axp.legend(loc="upper right", fontsize=6)
         plotting.panel_letter(axp, "b")
         axt.set(xlabel=r"$T$", ylabel=r"$\theta$", xlim=(0, T[-1]),
-                ylim=(-1.3 * th_full, 1.3 * th_full))
-        axt.legend(loc="lower right", fontsize=6, ncol=1)
+                ylim=(-1.3 * th_full, 2.1 * th_full))
+        axt.legend(loc="upper center", fontsize=6, ncol=2)
         plotting.panel_letter(axt, "c")
         axw.set(xlabel=r"$T$", ylabel=r"$\omega$", xlim=(0, T[-1]),
                 ylim=(-1.6 * w_full, 1.6 * w_full))

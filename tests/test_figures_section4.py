@@ -1,0 +1,143 @@
+"""Figs. 3, 6-11 and ext_region_map: each is built from the committed config into a scratch
+folder, and the numbers in its table are checked against oracles typed here from the geometry
+(D = squared spring length, M = dPEN/dtheta and K = dM/dtheta by hand)."""
+import numpy as np
+import pandas as pd
+import pytest
+from scipy.optimize import brentq
+
+from dipteran import config, figures
+
+FIGS = ["fig03", "fig06", "fig07", "fig08", "fig09", "fig10", "fig11", "ext_region_map"]
+
+
+def Dsq(th, al, be):
+    return (al - be) ** 2 + 4 * al * be * np.sin(th / 2) ** 2
+
+
+def M(th, al, be, ga):
+    return np.sin(th) * (al * be * (1 - 1 / np.sqrt(Dsq(th, al, be))) + ga)
+
+
+def K(th, al, be, ga):
+    d = Dsq(th, al, be)
+    return np.cos(th) * (al * be * (1 - 1 / np.sqrt(d)) + ga) + (al * be * np.sin(th)) ** 2 / d ** 1.5
+
+
+@pytest.fixture(scope="module")
+def built(tmp_path_factory):
+    cfg = config.load("config/config.yaml", "config/schema.yaml")["figures"]
+    out = {}
+    for name in FIGS:
+        paths = {k: tmp_path_factory.mktemp(name) / f"{name}.{k}" for k in ("png", "svg", "csv")}
+        figures.run(name, cfg[name], paths)
+        assert all(paths[k].stat().st_size > 0 for k in paths)
+        out[name] = (cfg[name], pd.read_csv(paths["csv"]))
+    return out
+
+
+def rows(table, panel, prefix):
+    return table[(table.panel == panel) & table.series.str.startswith(prefix)]
+
+
+@pytest.mark.slow
+def test_tables_are_tidy(built):
+    for name, (_, t) in built.items():
+        assert list(t.columns) == ["panel", "series", "x", "y", "z"], name
+        assert len(t) > 100, name
+
+
+@pytest.mark.slow
+def test_fig03_pen1_pen2(built):
+    cfg, t = built["fig03"]
+    for letter, beta in zip("cd", cfg["curve_betas"]):
+        r1 = rows(t, letter, "PEN1")
+        assert np.allclose(r1.y, 0.5 * (1 - np.abs(r1.x - beta)) ** 2, atol=1e-13)
+        r2 = rows(t, letter, "PEN2")
+        assert np.allclose(r2.y, 0.5 * (1 - (r2.x + beta)) ** 2 + 2 * cfg["gamma"], atol=1e-13)
+
+
+@pytest.mark.slow
+def test_fig06_pitchforks_and_branches(built):
+    cfg, t = built["fig06"]
+    beta = cfg["beta_diagram"]
+    for panel in cfg["panels"]:
+        letter, ga = panel["letters"][1], panel["gamma"]
+        pf = rows(t, letter, "pitchfork:")
+        assert len(pf) >= 1
+        for _, r in pf.iterrows():
+            assert abs(K(r.y, r.x, beta, ga)) < 1e-10 and abs(M(r.y, r.x, beta, ga)) < 1e-12
+            assert "supercritical" in r.series
+        th3 = rows(t, letter, "theta3:center").dropna(subset=["y"])
+        assert len(th3) > 10
+        assert np.max(np.abs(M(th3.y, th3.x, beta, ga))) < 1e-12
+        assert np.all(K(th3.y, th3.x, beta, ga) > 0)
+
+
+@pytest.mark.slow
+def test_fig07_stiffness_curves(built):
+    cfg, t = built["fig07"]
+    for panel in cfg["panels"]:
+        letter, ga = panel["letters"][1], panel["gamma"]
+        for a in cfg["alpha_curves"]:
+            r = t[(t.panel == letter) & (t.series == f"alpha={a:g}")]
+            assert np.allclose(r.y, K(r.x, a, cfg["beta"], ga), rtol=1e-10, atol=1e-12)
+
+
+@pytest.mark.slow
+def test_fig08_every_stored_point_has_zero_stiffness(built):
+    """The B0 curves of both panels: |K| <= 1e-12 at every stored point (float oracle at the
+    stored floats; test_bifurcation checks the library's curves at 40 digits)."""
+    cfg, t = built["fig08"]
+    b = t[t.series.str.contains("branch")]
+    ga = np.where(b.panel == "a", b.z, b.series.str.extract(r"gamma=([-\d.e]+):", expand=False)
+                  .astype(float))
+    k = K(b.x.to_numpy(), b.y.to_numpy(), cfg["beta"], ga)
+    assert len(b) > 5000 and np.max(np.abs(k)) <= 1e-12
+
+
+@pytest.mark.slow
+def test_fig09_stiffness_at_the_equilibria(built):
+    cfg, t = built["fig09"]
+    ga = cfg["gamma"]
+    for beta in cfg["beta_curves"]:
+        r = t[(t.panel == "b") & (t.series == f"K2:beta={beta:g}")]
+        assert np.allclose(r.y, K(np.pi, r.x, beta, ga), atol=1e-12)
+        r = t[(t.panel == "d") & (t.series == f"K3:beta={beta:g}")].dropna(subset=["y"]).iloc[::25]
+        for a, k3 in zip(r.x, r.y):
+            th3 = brentq(lambda x: M(x, a, beta, ga), 1e-9, np.pi - 1e-9, xtol=1e-15)
+            assert k3 == pytest.approx(K(th3, a, beta, ga), rel=1e-8, abs=1e-10)
+
+
+@pytest.mark.slow
+def test_fig10_sets_and_regions(built):
+    cfg, t = built["fig10"]
+    for letter, ga in zip("cd", cfg["plane_gammas"]):
+        for name, th in (("B1:", 0.0), ("B2:", np.pi)):
+            r = rows(t, letter, name)
+            assert np.max(np.abs(K(th, r.x, r.y, ga))) <= 1e-12
+        # away from the sets (where floats cannot tell): in IV theta_3 exists (M changes sign
+        # on (0, pi)); in I theta = pi is a center (test_regions counts all of them)
+        far = lambda r: r[(np.abs(K(0.0, r.x, r.y, ga)) > 1e-6) & (np.abs(K(np.pi, r.x, r.y, ga)) > 1e-6)]
+        iv = far(t[(t.panel == letter) & (t.series == "region:IV")].iloc[::7])
+        assert len(iv) > 100
+        assert np.all(M(1e-7, iv.x, iv.y, ga) < 0) and np.all(M(np.pi - 1e-7, iv.x, iv.y, ga) > 0)
+        one = far(t[(t.panel == letter) & (t.series == "region:I")])
+        assert len(one) > 10 and np.all(K(np.pi, one.x, one.y, ga) > 0)
+
+
+@pytest.mark.slow
+def test_fig11_points_carry_kappa(built):
+    cfg, t = built["fig11"]
+    for j, s in enumerate(cfg["sets"]):
+        pts = t[(t.panel == "a") & t.series.str.match(rf"set{j}:theta\d:")]
+        assert len(pts) >= 2
+        for _, r in pts.iterrows():
+            label = r.series.split(":")[1]
+            if label in ("theta1", "theta2"):
+                th = 0.0 if label == "theta1" else np.pi
+                assert r.x == 0.0
+                assert r.y * s["kappa"] == pytest.approx(K(th, s["alpha"], s["beta"], s["gamma"]))
+            else:
+                # q = K/kappa > 0 and p = -2 xi (alpha beta sin)^2 / (D kappa) at theta_3
+                assert r.y > 0 and r.x <= 0 and (r.x == 0) == (s["xi"] == 0)

@@ -1,0 +1,206 @@
+"""ext_forced_response: the forced response of the full model (10) in one well by four routes
+(1-HB of the Duffing fit, H-HB, shooting continuation with Floquet stability, up/down sweeps),
+each sweep jump explained by the continuation (dipteran.forced_response).  The theory curves
+of Fig. 24."""
+from __future__ import annotations
+
+import matplotlib.pyplot as plt
+import numpy as np
+
+from .. import plotting
+from ..forced_response import forced_response
+from ..integrate import simulate
+from ..params import Params
+
+SECTION = "Section 5.2: forced response"
+COLORS = {1: "C0", 2: "C2"}
+SWEEP = {"up": dict(marker="^", color="C3"), "down": dict(marker="v", color="C4")}
+
+
+def _params(case) -> Params:
+    return Params(case["alpha"], case["beta"], case["gamma"], case["kappa"], xi=case["xi"],
+                  M0=case["M0"], Omega=case["Omega"]["min"])
+
+
+def _runs(x, y, flag):
+    """Pieces of a curve with constant flag, each joined to the next."""
+    cuts = np.nonzero(np.diff(flag.astype(int)))[0] + 1
+    edges = np.concatenate([[0], cuts, [len(x)]])
+    for a, b in zip(edges[:-1], edges[1:]):
+        yield x[a:min(b + 1, len(x))], y[a:min(b + 1, len(x))], bool(flag[a])
+
+
+def _draw_stability(ax, x, y, stable, color, lw, label):
+    first = True
+    for xs, ys, good in _runs(np.asarray(x), np.asarray(y), np.asarray(stable)):
+        ax.plot(xs, ys, color=color, lw=lw if good else 0.8 * lw, ls="-" if good else ":",
+                label=label if first else None)
+        first = False
+
+
+def _amplitude_panel(ax, r, case, frames, letter, zoom=None):
+    name = case["name"]
+    ok = np.isfinite(r.hb1_Omega)
+    _draw_stability(ax, r.hb1_Omega[ok], r.hb1_amplitude[ok], r.hb1_stable[ok], "0.55", 1.0,
+                    "1-HB of the Duffing fit")
+    for b in r.branches:
+        nu = b.period_multiple
+        _draw_stability(ax, b.values, b.fundamental, b.stable, COLORS[nu], 1.6,
+                        f"shooting, {nu}T" if b is r.branches[0] or nu == 2 else None)
+    for k, h in enumerate(r.hb):
+        every = max(1, len(h.Omega) // 45)
+        ax.plot(h.Omega[::every], h.fundamental[::every], "o", ms=3, mfc="none", mec="C1",
+                mew=0.7, label=f"HB, H = {h.H}" if k == 0 else None)
+    for direction, sw in zip(("up", "down"), r.sweeps):
+        st = SWEEP[direction]
+        ax.plot(sw.Omega[sw.settled], sw.fundamental[sw.settled], ls="none", ms=3.2,
+                marker=st["marker"], color=st["color"], label=f"sweep {direction}")
+        ax.plot(sw.Omega[~sw.settled], sw.fundamental[~sw.settled], ls="none", ms=3.2,
+                marker=st["marker"], mfc="none", mec=st["color"])
+    for b in r.branches:
+        for f in b.folds:
+            ax.plot(f.value, f.fundamental, "kx", ms=6, mew=1.2)
+        for d in b.period_doublings:
+            ax.plot(d.value, d.fundamental, "kD", ms=4, mfc="w")
+    for j in r.jumps:
+        ax.annotate("", xy=(j.jump.Omega_after, j.jump.fundamental_after),
+                    xytext=(j.jump.Omega_before, j.jump.fundamental_before),
+                    arrowprops=dict(arrowstyle="->", color=SWEEP[j.direction]["color"], lw=1.0))
+    top = max(np.max(b.fundamental) for b in r.branches)
+    if zoom:
+        ax.set_xlim(*zoom)
+    else:
+        ax.set_xlim(case["Omega"]["min"], case["Omega"]["max"])
+    ax.set_ylim(0, 1.12 * top)
+    ax.set_xlabel(r"$\Omega_0$")
+    ax.set_ylabel(r"fundamental amplitude of $\theta$")
+    plotting.panel_letter(ax, letter)
+
+
+def _multiplier_panel(ax, r, letter):
+    for b in r.branches:
+        mu = b.multipliers
+        real = np.all(np.abs(mu.imag) < 1e-9, axis=1)
+        c = COLORS[b.period_multiple]
+        for k in (0, 1):
+            ax.plot(b.values[real], mu[real, k].real, ".", ms=2.5, color=c)
+        ax.plot(b.values[~real], np.abs(mu[~real, 0]), ".", ms=2.5, color="0.6")
+        for f in b.folds:
+            ax.plot(f.value, 1.0, "kx", ms=6, mew=1.2)
+        for d in b.period_doublings:
+            ax.plot(d.value, -1.0, "kD", ms=4, mfc="w")
+    ax.axhline(1, color="k", lw=0.6)
+    ax.axhline(-1, color="k", lw=0.6)
+    ax.set_ylim(-1.6, 1.6)
+    ax.set_xlabel(r"$\Omega_0$")
+    ax.set_ylabel(r"Floquet multiplier $\mu$")
+    ax.set_title(r"real $\mu$ (1T blue, 2T green); grey: $|\mu|$ of a complex pair")
+    plotting.panel_letter(ax, letter)
+
+
+def _escape_panel(ax, r, letter, frames, name):
+    """The down-sweep step where the response escapes: theta(T) from the last state before."""
+    jump = next(j for j in r.jumps if j.kind == "escape after period doubling")
+    sw = r.sweeps[1]
+    i = jump.jump.index
+    q = r.p.replace(Omega=jump.jump.Omega_after)
+    T = 2 * np.pi / q.Omega
+    t = np.linspace(0, 60 * T, 6001)
+    th = simulate(q, sw.y0[i - 1], t[-1], t_eval=t).theta
+    ax.plot(t / T, th, "C4", lw=0.7)
+    ax.axhline(r.saddle, color="k", lw=0.8)
+    ax.axhline(r.fit.center, color="0.5", lw=0.6, ls="-.")
+    ax.axhline(-r.fit.center, color="0.5", lw=0.6, ls="-.")
+    ax.set_xlabel(r"$T$ in forcing periods")
+    ax.set_ylabel(r"$\theta$")
+    ax.set_title(rf"escape at $\Omega_0={q.Omega:g}$ from the 2T state at "
+                 rf"{jump.jump.Omega_before:g} (saddle $\theta=0$, wells dash-dot)")
+    frames.append(plotting.tidy(letter, f"{name}:escape_theta", t / T, th))
+    plotting.panel_letter(ax, letter)
+
+
+def _decay_panel(ax, results, cases, letter, frames):
+    for (r, case), c in zip(zip(results, cases), ("C0", "C3", "C2")):
+        H, res = np.array(r.hb_decay).T
+        ax.semilogy(H, res / case["M0"], "o-", color=c, ms=3, label=f"{case['name']} (H = {r.H})")
+        frames.append(plotting.tidy(letter, f"{case['name']}:hb_residual", H, res / case["M0"]))
+    ax.set_xlabel("harmonics $H$")
+    ax.set_ylabel(r"$\max_\tau |r(\tau)| / M_0$ at the largest orbit")
+    ax.set_title("HB convergence test: time-domain residual")
+    ax.legend()
+    plotting.panel_letter(ax, letter)
+
+
+def _frames(r, case, letter):
+    name, out = case["name"], []
+    ok = np.isfinite(r.hb1_Omega)
+    out.append(plotting.tidy(letter, f"{name}:hb1_duffing_fit", r.hb1_Omega[ok],
+                             r.hb1_amplitude[ok], r.hb1_stable[ok].astype(float)))
+    for k, h in enumerate(r.hb):
+        out.append(plotting.tidy(letter, f"{name}:hb_H{h.H}:{k}", h.Omega, h.fundamental,
+                                 h.stable.astype(float)))
+    for k, b in enumerate(r.branches):
+        tag = f"{name}:shooting_T{b.period_multiple}:{k}"
+        out.append(plotting.tidy(letter, tag, b.values, b.fundamental, b.stable.astype(float)))
+        out.append(plotting.tidy(letter, f"{tag}:half_p2p", b.values, b.half_p2p,
+                                 b.stable.astype(float)))
+        out.append(plotting.tidy(letter, f"{tag}:multiplier", np.repeat(b.values, 2),
+                                 b.multipliers.real.ravel(), b.multipliers.imag.ravel()))
+        for f in b.folds + b.period_doublings:
+            out.append(plotting.tidy(letter, f"{name}:{f.kind}", [f.value], [f.fundamental],
+                                     [f.half_p2p]))
+    for sw in r.sweeps:
+        out.append(plotting.tidy(letter, f"{name}:sweep_{sw.direction}", sw.Omega,
+                                 sw.fundamental, sw.half_p2p))
+        out.append(plotting.tidy(letter, f"{name}:sweep_{sw.direction}:settled", sw.Omega,
+                                 sw.settled.astype(float), sw.strobe_change))
+    for j in r.jumps:
+        out.append(plotting.tidy(letter, f"{name}:jump_{j.direction}:{j.kind}",
+                                 [j.jump.Omega_before], [j.jump.fundamental_before],
+                                 [j.jump.Omega_after]))
+    return out
+
+
+def compute(cfg: dict):
+    """The ForcedResponse of every configured case (in order)."""
+    sw = cfg["sweep"]
+    return [forced_response(_params(c), c["well"], (c["Omega"]["min"], c["Omega"]["max"]),
+                            step=sw["step"], sweep_tol=sw["tol"], max_periods=c["max_periods"],
+                            jump_threshold=sw["jump_threshold"], hb_tol=cfg["hb_tol"],
+                            H_max=cfg["H_max"], ds_max=cfg["ds_max"])
+            for c in cfg["cases"]]
+
+
+def run(cfg: dict, out: dict):
+    cases = cfg["cases"]
+    results = compute(cfg)
+    frames = []
+    letters = iter("abcdefghijkl")
+    decay_drawn = False                   # the HB convergence of all cases: one panel
+    with plotting.style():
+        fig, axes = plt.subplots(len(cases), 3, figsize=(15, 4.2 * len(cases)), squeeze=False)
+        for row, (r, case) in enumerate(zip(results, cases)):
+            la, lb, lc = next(letters), next(letters), next(letters)
+            ax = axes[row, 0]
+            _amplitude_panel(ax, r, case, frames, la)
+            p = r.p
+            ax.set_title(rf"{case['name']}: $\alpha={p.alpha:g}$, $\beta={p.beta:g}$, "
+                         rf"$\gamma={p.gamma:g}$, $\kappa={p.kappa:g}$, $\xi={p.xi:g}$, "
+                         rf"$M_0={p.M0:g}$; well {case['well']}")
+            ax.legend(loc="upper right", fontsize=6)
+            frames += _frames(r, case, la)
+            _multiplier_panel(axes[row, 1], r, lb)
+            if any(j.kind == "escape after period doubling" for j in r.jumps):
+                _escape_panel(axes[row, 2], r, lc, frames, case["name"])
+            elif not decay_drawn:
+                _decay_panel(axes[row, 2], results, cases, lc, frames)
+                decay_drawn = True
+            else:
+                folds = [f.value for b in r.branches for f in b.folds]
+                pad = 2.5 * cfg["sweep"]["step"]
+                _amplitude_panel(axes[row, 2], r, case, frames, lc,
+                                 zoom=(min(folds) - pad, max(folds) + pad))
+                axes[row, 2].set_title("zoom on the hysteresis: x folds, arrows sweep jumps")
+        fig.tight_layout()
+        plotting.save_figure(fig, out["png"], out["svg"])
+    return plotting.save_table(frames, out["csv"])
