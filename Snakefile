@@ -8,6 +8,7 @@ configfile: "config/config.yaml"
 include: "workflow/rules/common.smk"
 include: "workflow/rules/derive.smk"
 include: "workflow/rules/figures.smk"
+include: "workflow/rules/free.smk"
 include: "workflow/rules/report.smk"
 
 
@@ -17,4 +18,5 @@ rule all:
         DERIVATIONS,
         AUDIT,
         figure_outputs(FIGURES),
+        ELLIPTIC_TABLE,
         REPORT,

@@ -73,10 +73,10 @@ figures:
     B: 1.0             # B = M0/Omega_n^2 (the paper: B = 1)
     kappa: 1.0         # the paper: kappa = 1
     epsilons: [-0.05, 0.0, 0.05, 0.5]   # panels (a)-(d)
-    xi: {min: 0.0, max: 0.5, n: 41}     # damping-ratio axis of the surfaces
+    xi: {min: 0.0, max: 0.5, n: 26}     # damping-ratio axis of the surfaces
     s_max: 3.0         # frequency-ratio axis 0 .. s_max
     A_max: 5.0         # amplitude axis 0 .. A_max (the surfaces are cut there; at xi = 0 the peak is infinite)
-    A_points: 120      # amplitude points per sheet and xi
+    A_points: 60       # amplitude points per sheet and xi (clustered at the peak)
     slices_xi: [0.05, 0.1, 0.2]   # the xi of the slices (e)-(h) and of the printed overlays
   fig11:               # p-q classification of singular points, Eqs. (25)-(31); caption of Fig. 11
     sets:              # parameter points whose equilibria are placed on the p-q plane (M0 = 0)
@@ -112,3 +112,76 @@ figures:
     hb_tol: 1.0e-6     # H: the smallest with max |r(tau)| < hb_tol * M0 at the largest orbit
     H_max: 40
     ds_max: 0.01       # largest pseudo-arclength step (shooting and HB)
+  fig05:               # Hamiltonian H, Eq. (14), surfaces and phase portraits; caption of Fig. 5
+    beta: 1.0
+    gamma: 0.0
+    kappa: 1.0
+    alphas: [0.5, 1.0, 1.5, 2.0]      # rows (a, b) ... (g, h)
+    levels:            # orbit energies as fractions: small (well bottom -> lowest saddle level),
+      small: [0.35, 0.75]   # middle (between two saddle levels), large (beyond the highest
+      middle: [0.4]         # level, in units of highest level - well bottom)
+      large: [0.3, 0.8]
+    theta_points: 721
+    surface_points: 61
+  fig12:               # free vibration for three initial conditions; caption of Fig. 12
+    alpha: 1.0         # not given in the paper: its prototype (Sec. 6), region IV
+    beta: 1.5
+    gamma: 0.0
+    kappa: 1.0
+    initial: [[0.01, 0.0], [0.5, 0.0], [0.0, 0.2]]   # (theta0, omega0) of the caption
+    printed: [null, "35", "34"]   # printed form drawn beside each: theta_het (none), dn, cn
+    T_end: 30.0
+    points: 1201
+  fig13:               # Omega_n = sqrt(K/kappa), Eq. (36), at the centers; caption of Fig. 13
+    gamma: 0.0
+    kappa: 1.0
+    alpha: {min: 0.005, max: 3.0, n: 1200}
+    betas: [0.25, 0.5, 1.0, 1.5]
+    Omega_max: 2.2
+  fig14:               # backbones of the free vibration from the exact period; Fig. 14, Eqs. (37)-(43)
+    gamma: 0.0
+    kappa: 1.0
+    points: 8          # evenly spread energies per branch, plus log clusters at separatrix ends
+    closest: 1.0e-4    # closest relative approach to a separatrix level
+    rotation_span: 1.0 # rotation branch up to this many (H_top - H_min) above the top level
+    panels:
+      - title: "regions I-III: one well"
+        letters: [a, c]
+        points: [{alpha: 0.3, beta: 0.4}, {alpha: 2.5, beta: 1.0}, {alpha: 0.5, beta: 2.0}]
+      - title: "region IV: double well"
+        letters: [b, d]
+        printed: true  # the printed recipe (37)-(41) along the in-well branch
+        points: [{alpha: 1.0, beta: 1.5}, {alpha: 0.6, beta: 0.7}]
+  fig16:               # double-well Duffing (50), H_3 of Eq. (51); caption of Fig. 16
+    alpha: 1.0
+    beta: 1.5
+    gamma: 0.0
+    kappa: 1.0
+    levels: {small: [0.3, 0.7], large: [0.4, 1.2]}
+    theta_points: 801
+    surface_points: 61
+  fig18:               # pendulum (55), H_4 of Eq. (56); caption of Fig. 18
+    alpha: 2.5         # region II: center 0, saddles +-pi
+    beta: 1.0
+    gamma: 0.0
+    kappa: 1.0
+    levels: {small: [0.3, 0.7], large: [0.4, 1.2]}
+    theta_points: 801
+    surface_points: 61
+  fig20:               # single-well soft Duffing (60), H_5 of Eq. (61); caption of Fig. 20
+    alpha: 2.5
+    beta: 1.0
+    gamma: 0.0
+    kappa: 1.0
+    window: 1.25       # |theta| <= window * pi
+    levels: {small: [0.3, 0.7], large: [0.4, 1.2]}
+    theta_points: 801
+    surface_points: 61
+  ext_elliptic_error:  # elliptic forms against the full model; also results/tables/elliptic_vs_full.csv
+    gamma: 0.0
+    kappa: 1.0
+    samples: 81        # times per period for the waveform error
+    s: [0.02, 0.1, 0.3, 0.6, 0.9, 0.99, 1.01, 1.2, 2.0, 5.0]   # (H - H_min)/(H_s - H_min)
+    points:
+      - {alpha: 1.0, beta: 1.5, letters: [a, c], forms: [duffing, "34", "35"]}
+      - {alpha: 2.5, beta: 1.0, letters: [b, d], forms: [soft_duffing, pendulum, "33"]}

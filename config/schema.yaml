@@ -23,6 +23,36 @@ $defs:
         minItems: 2
         maxItems: 2
         items: {type: string, pattern: "^[a-z]$"}
+  fractions:               # fractions of an energy band, strictly inside it
+    type: array
+    maxItems: 6
+    items: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
+  alpha_beta:
+    type: object
+    additionalProperties: false
+    required: [alpha, beta]
+    properties:
+      alpha: {type: number, exclusiveMinimum: 0}
+      beta: {type: number, exclusiveMinimum: 0}
+  approximation_levels:    # orbit energies of Figs. 16-20 (fractions of separatrix - bottom)
+    type: object
+    additionalProperties: false
+    required: [small, large]
+    properties:
+      small: {$ref: "#/$defs/fractions"}
+      large: {type: array, maxItems: 6, items: {type: number, exclusiveMinimum: 0, maximum: 10}}
+  approximation_figure:    # Figs. 16, 18: one approximation of Section 5.3 at a model point
+    type: object
+    additionalProperties: false
+    required: [alpha, beta, gamma, kappa, levels, theta_points, surface_points]
+    properties:
+      alpha: {type: number, exclusiveMinimum: 0}
+      beta: {type: number, exclusiveMinimum: 0}
+      gamma: {type: number, minimum: -10, maximum: 10}
+      kappa: {type: number, exclusiveMinimum: 0}
+      levels: {$ref: "#/$defs/approximation_levels"}
+      theta_points: {type: integer, minimum: 51, maximum: 5001}
+      surface_points: {type: integer, minimum: 11, maximum: 201}
   curve_figure:
     type: object
     additionalProperties: false

@@ -19,6 +19,7 @@ def M(th, al, be, ga):
     return np.sin(th) * (al * be * (1 - 1 / np.sqrt(Dsq(th, al, be))) + ga)
 
 
+@np.errstate(divide="ignore", invalid="ignore")     # the cusp alpha = beta at theta = 0
 def K(th, al, be, ga):
     d = Dsq(th, al, be)
     return np.cos(th) * (al * be * (1 - 1 / np.sqrt(d)) + ga) + (al * be * np.sin(th)) ** 2 / d ** 1.5
@@ -118,12 +119,22 @@ def test_fig10_sets_and_regions(built):
             assert np.max(np.abs(K(th, r.x, r.y, ga))) <= 1e-12
         # away from the sets (where floats cannot tell): in IV theta_3 exists (M changes sign
         # on (0, pi)); in I theta = pi is a center (test_regions counts all of them)
-        far = lambda r: r[(np.abs(K(0.0, r.x, r.y, ga)) > 1e-6) & (np.abs(K(np.pi, r.x, r.y, ga)) > 1e-6)]
-        iv = far(t[(t.panel == letter) & (t.series == "region:IV")].iloc[::7])
+        # the run rows (x = first alpha, y = beta, z = last alpha) expanded to grid cells
+        alpha = np.linspace(cfg["alpha_plane"]["min"], cfg["alpha_plane"]["max"],
+                            cfg["alpha_plane"]["n"])
+        cells = {}
+        for _, r in t[(t.panel == letter) & t.series.str.startswith("region:")].iterrows():
+            a = alpha[(alpha >= r.x) & (alpha <= r.z)]
+            cells.setdefault(r.series, []).append(np.c_[a, np.full(len(a), r.y)])
+        assert sum(len(c) for v in cells.values() for c in v) == alpha.size * cfg["beta_plane"]["n"]
+        far = lambda c: c[(np.abs(K(0.0, c[:, 0], c[:, 1], ga)) > 1e-6)
+                          & (np.abs(K(np.pi, c[:, 0], c[:, 1], ga)) > 1e-6)]
+        iv = far(np.concatenate(cells["region:IV"])[::7])
         assert len(iv) > 100
-        assert np.all(M(1e-7, iv.x, iv.y, ga) < 0) and np.all(M(np.pi - 1e-7, iv.x, iv.y, ga) > 0)
-        one = far(t[(t.panel == letter) & (t.series == "region:I")])
-        assert len(one) > 10 and np.all(K(np.pi, one.x, one.y, ga) > 0)
+        assert np.all(M(1e-7, iv[:, 0], iv[:, 1], ga) < 0)
+        assert np.all(M(np.pi - 1e-7, iv[:, 0], iv[:, 1], ga) > 0)
+        one = far(np.concatenate(cells["region:I"]))
+        assert len(one) > 10 and np.all(K(np.pi, one[:, 0], one[:, 1], ga) > 0)
 
 
 @pytest.mark.slow

@@ -79,23 +79,33 @@ def test_region_map_matches_brute_force_counting(ga):
     assert set(np.unique(got)) <= set(LABELS)
 
 
+def expand_runs(rows, alpha):
+    """Grid points (alpha, beta, label) from the figure's run rows (x = first alpha, y = beta,
+    z = last alpha)."""
+    out = []
+    for series, x0, y, x1 in zip(rows.series, rows.x, rows.y, rows.z):
+        for a in alpha[(alpha >= x0) & (alpha <= x1)]:
+            out.append((a, y, series.removeprefix("region:")))
+    return out
+
+
 @pytest.mark.slow
 def test_ext_region_map_figure_matches_brute_force_counting(tmp_path):
-    cfg = {"gammas": GAMMAS, "alpha": {"min": 0.01, "max": 3.0, "n": 121},
-           "beta": {"min": 0.01, "max": 3.0, "n": 121}}
+    n = 121
+    cfg = {"gammas": GAMMAS, "alpha": {"min": 0.01, "max": 3.0, "n": n},
+           "beta": {"min": 0.01, "max": 3.0, "n": n}}
     out = {k: tmp_path / f"ext_region_map.{k}" for k in ("png", "svg", "csv")}
     figures.run("ext_region_map", cfg, out)
     assert out["png"].stat().st_size > 0 and out["svg"].stat().st_size > 0
     table = pd.read_csv(out["csv"])
-    regions = table[table.series.str.startswith("region:")]
-    assert len(regions) == 121 * 121 * len(GAMMAS)
-    for ga, rows in regions.groupby("z"):
-        rows = rows.iloc[::3]
-        al, be = rows.x.to_numpy(), rows.y.to_numpy()
+    alpha = np.linspace(0.01, 3.0, n)
+    for k, ga in enumerate(GAMMAS):
+        rows = table[(table.panel == chr(ord("a") + k)) & table.series.str.startswith("region:")]
+        cells = expand_runs(rows, alpha)
+        assert len(cells) == n * n                  # every grid cell, once
+        al, be, got = (np.array(v) for v in zip(*cells[::3]))
         keep = away_from_sets(al, be, ga)
-        want = brute_force_labels(al[keep], be[keep], ga)
-        got = rows.series.str.removeprefix("region:").to_numpy()[keep]
-        assert (got == want).all(), ga
+        assert (got[keep] == brute_force_labels(al[keep], be[keep], ga)).all(), ga
 
 
 @pytest.mark.parametrize("al, be, ga, label, degenerate", [

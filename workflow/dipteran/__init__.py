@@ -1,5 +1,6 @@
 """dipteran: the Han & Zhang dipteran flight robot model, derived, computed and audited."""
 from .conservative import FreeOrbit, period
+from .forced import BifurcationPoint, OrbitBranch, PeriodicOrbit, continue_orbits, periodic_orbit
 from .integrate import Ensemble, Event, Trajectory, simulate, simulate_ensemble
 from .params import Params
 from .regions import Region, region
@@ -7,4 +8,5 @@ from .statics import Equilibrium, equilibria, hamiltonian, moment, potential, st
 
 __all__ = ["Params", "Equilibrium", "equilibria", "hamiltonian", "moment", "potential",
            "stiffness", "simulate", "simulate_ensemble", "Event", "Trajectory", "Ensemble",
-           "period", "FreeOrbit", "region", "Region"]
+           "period", "FreeOrbit", "region", "Region",
+           "periodic_orbit", "continue_orbits", "PeriodicOrbit", "OrbitBranch", "BifurcationPoint"]

@@ -116,9 +116,6 @@ def generate() -> str:
         _function("rhs_tangent", _STATE_ARGS + _PHI, [f_theta, f_omega, *dphi],
                   "System (10) and its tangent-linear system dPhi/dT = J Phi (Phi row-major).",
                   printer),
-        _function("trace_jacobian", (theta, alpha, beta, kappa, xi), [jac.trace()],
-                  "trace J = -(damping coefficient)/kappa (Liouville: d ln det Phi/dT).",
-                  printer),
     ]
     return BEGIN + "\n" + "\n\n".join(parts) + "\n\n" + END
 

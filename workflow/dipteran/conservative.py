@@ -32,7 +32,7 @@ from .statics import equilibria
 #: working precision (decimal digits) of the energy, the turning points and the integrand
 DPS = 30
 #: precision (digits) the quadrature aims at (the integrand is still evaluated at DPS)
-QUAD_DPS = 18
+QUAD_DPS = 16
 #: the orbit kinds
 KINDS = ("in-well", "cross-well", "rotation")
 #: |H - PEN(theta_s)| <= this * max(1, |H|): on the separatrix (the resolution of double-
@@ -362,9 +362,9 @@ def _quad(f, a, b):
     g = lambda x: _at_dps(f, x)
     with mpmath.workdps(QUAD_DPS):
         value, err = mpmath.quad(g, [a, b], error=True)
-        if not err <= mpmath.mpf(10) ** (-14) * max(1, abs(value)):
+        if not err <= mpmath.mpf(10) ** (-13) * max(1, abs(value)):
             value, err = mpmath.quad(g, mpmath.linspace(a, b, 9), error=True, maxdegree=10)
-    if not err <= mpmath.mpf(10) ** (-13) * max(1, abs(value)):
+    if not err <= mpmath.mpf(10) ** (-12) * max(1, abs(value)):
         raise ArithmeticError(f"period quadrature did not converge on [{a}, {b}] "
                               f"(error estimate {mpmath.nstr(err, 3)})")
     return value

@@ -138,6 +138,31 @@ def amplitudes(s_, xi_, eps, kappa_, B_, form: str = "derived") -> np.ndarray:
 
 
 @lru_cache(maxsize=None)
+def _cubic_in_A2():
+    """The derived relation (eta = 0) as a cubic in v = A_p^2: its coefficients, lambdified."""
+    v = sp.Symbol("v", positive=True)
+    poly = sp.Poly(sp.expand(amplitude_relation("derived").subs(eta, 0).subs(A_p, sp.sqrt(v))), v)
+    if poly.degree() != 3:
+        raise AssertionError(f"derived relation is not cubic in A_p^2: {poly}")
+    return [sp.lambdify((s, xi, epsilon, kappa, B), cf, modules="numpy") for cf in poly.all_coeffs()]
+
+
+def solution_count(s_, xi_, eps, kappa_, B_) -> np.ndarray:
+    """Number of amplitudes A > 0 of the derived relation at each (s, xi) (broadcast): 3 in
+    the multivalued (jump) region, else 1.  Roots of the cubic in A^2, batched."""
+    s_, xi_ = np.broadcast_arrays(np.asarray(s_, float), np.asarray(xi_, float))
+    c = [np.broadcast_to(f(s_, xi_, eps, kappa_, B_), s_.shape) for f in _cubic_in_A2()]
+    if eps == 0:                         # linear in A^2: one root
+        return np.ones(s_.shape, int)
+    comp = np.zeros(s_.shape + (3, 3))
+    comp[..., 0, :] = -np.stack(c[1:], axis=-1) / c[0][..., None]
+    comp[..., 1, 0] = comp[..., 2, 1] = 1.0
+    r = np.linalg.eigvals(comp)
+    real = (np.abs(r.imag) <= 1e-9 * np.maximum(1.0, np.abs(r))) & (r.real > 0)
+    return real.sum(axis=-1)
+
+
+@lru_cache(maxsize=None)
 def slow_flow() -> dict[str, sp.Expr]:
     """First-order averaging (van der Pol) of the normalized Duffing equation with forcing
     B sin(s t): x = a1 sin(s t) + a2 cos(s t), x' = s (a1 cos - a2 sin).  Returns the slow

@@ -67,6 +67,12 @@ class EllipticSolution:
 
     def theta(self, T):
         """theta at time T (mpmath, at the current precision)."""
+        u = self.lam * mpmath.mpf(T) + self.u0
+        A, s, m, k = self.A, self.sign, self.m, self.kind
+        if k in ("dn", "cn", "sn"):
+            return s * A * mpmath.ellipfun(k, u, m=m)
+        if k == "libration":
+            return self.center + 2 * mpmath.asin(mpmath.sqrt(m) * mpmath.ellipfun("sn", u, m=m))
         return self._eval(T)[0]
 
     def omega(self, T):
@@ -101,6 +107,11 @@ class EllipticSolution:
         with mpmath.workdps(dps):
             pairs = [self._eval(t) for t in np.asarray(times, dtype=float)]
         return (np.array([float(a) for a, _ in pairs]), np.array([float(b) for _, b in pairs]))
+
+    def theta_values(self, times, dps: int = 20) -> np.ndarray:
+        """theta(T) alone as a float array (one Jacobi function per time)."""
+        with mpmath.workdps(dps):
+            return np.array([float(self.theta(t)) for t in np.asarray(times, dtype=float)])
 
 
 def _am(u, m):

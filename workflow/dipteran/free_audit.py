@@ -45,18 +45,28 @@ def _f(x, digits=10) -> str:
 
 
 # -- the printed recipe (37)-(41) ---------------------------------------------------------------
+@lru_cache(maxsize=None)
+def _printed_functions():
+    """mpmath callables of the printed recipe: V of (37) (integrand = 1/sqrt(2 (H - V)), so
+    V = ((sqrt(D) - 1)^2 + gamma (1 - cos theta))/2, read off the printed integrand), V', and
+    cos(theta_ini), cos(theta_fin) of (38)."""
+    integrand = printed.part("37").expr.rhs.function
+    V = sp.simplify(H - 1 / (2 * integrand**2))
+    if V.has(H):
+        raise AssertionError(f"printed integrand (37) is not 1/sqrt(2 (H - V)): {V}")
+    args = (theta, alpha, beta, gamma)
+    cosines = [sp.cos(printed.part(n).expr.rhs) for n in ("38.ini", "38.fin")]
+    return (sp.lambdify(args, V, modules="mpmath"),
+            sp.lambdify(args, sp.diff(V, theta), modules="mpmath"),
+            sp.lambdify((H, alpha, beta), cosines, modules="mpmath"))
+
+
 class _PrintedPotential:
-    """V with integrand(37) = 1/sqrt(2 (H - V)): V = ((sqrt(D) - 1)^2 + gamma (1 - cos theta))/2,
-    read off the printed integrand (kappa = 1: the printed integrand has no kappa)."""
+    """V of the printed integrand (37) at p, in the form conservative.travel_time takes
+    (kappa = 1: the printed integrand has no kappa)."""
 
     def __init__(self, p: Params):
-        integrand = printed.part("37").expr.rhs.function
-        V = sp.simplify(H - 1 / (2 * integrand**2))
-        if V.has(H):
-            raise AssertionError(f"printed integrand (37) is not 1/sqrt(2 (H - V)): {V}")
-        args = (theta, alpha, beta, gamma)
-        self._V = sp.lambdify(args, V, modules="mpmath")
-        self._dV = sp.lambdify(args, sp.diff(V, theta), modules="mpmath")
+        self._V, self._dV, _ = _printed_functions()
         self.vals = [mpmath.mpf(v) for v in (p.alpha, p.beta, p.gamma)]
         self.kappa = mpmath.mpf(1)
 
@@ -73,29 +83,25 @@ def printed_recipe(p: Params, energy: float) -> dict:
     printed turning points) and (40); Omega = 2 pi/(T_fin - T_ini) by (41).  ValueError where
     (38) has no real turning points (the arccos argument leaves [-1, 1])."""
     with mpmath.workdps(DPS):
-        sub = {H: mpmath.mpf(energy), alpha: p.alpha, beta: p.beta}
-        ends = []
-        for name in ("38.ini", "38.fin"):
-            arg = sp.cos(printed.part(name).expr.rhs).subs(sub)
-            arg = mpmath.mpf(sp.N(arg, DPS))
+        E = mpmath.mpf(energy)
+        args = _printed_functions()[2](E, mpmath.mpf(p.alpha), mpmath.mpf(p.beta))
+        for name, arg in zip(("38.ini", "38.fin"), args):
             if not -1 <= arg <= 1:
                 raise ValueError(f"printed_recipe: Eq. ({name}) has no real turning point at "
                                  f"H = {energy} for {p} (arccos argument {_f(arg)})")
-            ends.append(mpmath.acos(arg))
-        th_ini, th_fin = ends
-        lo, hi = sorted(ends)
-        V = _PrintedPotential(p)
+        th_ini, th_fin = (mpmath.acos(a) for a in args)
+        lo, hi = sorted((th_ini, th_fin))
         centers = [mpmath.mpf(e.theta) for e in equilibria(p) if lo < e.theta < hi]
-        half = travel_time(V, mpmath.mpf(energy), lo, hi, centers)
+        half = travel_time(_PrintedPotential(p), E, lo, hi, centers)
         return {"theta_ini": float(th_ini), "theta_fin": float(th_fin),
                 "A_f": float(abs(th_fin - th_ini) / 2), "T": float(half),
                 "Omega": float(2 * mpmath.pi / half)}
 
 
-def ode_period(p: Params, theta0: float) -> float:
+def ode_period(p: Params, theta0: float, guess: float | None = None) -> float:
     """The period from rest at theta0 by integration: the second zero of omega (event located
-    on DOP853's dense output, rtol 1e-12)."""
-    guess = orbit(p, theta0).period
+    on DOP853's dense output, rtol 1e-12); guess: an upper estimate / 1.5 of the period."""
+    guess = orbit(p, theta0).period if guess is None else guess
     traj = simulate(p.replace(xi=0.0, M0=0.0), (theta0, 0.0), 1.5 * guess, rtol=1e-12,
                     atol=1e-14, events=[Event("omega", 0.0, 0, 2)])
     return float(traj.events[0].t[1])
@@ -128,6 +134,13 @@ def _residual_tanh(theta_x, force, lam=1) -> sp.Expr:
 
 
 _X = sp.Symbol("x", positive=True)     # tanh of the scaled time
+
+
+def _equal_at_points(a, b, symbols) -> bool:
+    """a == b at a few points (values in (0, 1) and beyond): a check that a displayed form is
+    the simplified one, where sympy's simplify stalls on square roots."""
+    pts = [(0.13, 0.71, 1.37), (0.52, 1.3, 0.6), (0.91, 0.45, 2.2)]
+    return all(abs(complex((a - b).subs(dict(zip(symbols, v))))) < 1e-12 for v in pts)
 
 
 def _same(a, b) -> bool:
@@ -385,7 +398,7 @@ def _duffing() -> list[Evidence]:
         raise AssertionError(f"(52) is not sqrt(2) theta_3 sech(T): {hom}")
     res = _residual_tanh(sp.sqrt(2) * theta_3 * sp.sqrt(1 - _X**2), sym)
     shown = sp.sqrt(2) * theta_3 * (kappa - theta_3**2) * sp.sech(T) * (1 - 2 * sp.sech(T) ** 2)
-    if sp.simplify(res - shown.subs(sp.sech(T), sp.sqrt(1 - _X**2))) != 0:
+    if not _equal_at_points(res, shown.subs(sp.sech(T), sp.sqrt(1 - _X**2)), (_X, theta_3, kappa)):
         raise AssertionError(f"residual of (52) is {res}, not {shown}")
     lam = theta_3 / sp.sqrt(kappa)
     res_c = _residual_tanh(sp.sqrt(2) * theta_3 * sp.sqrt(1 - _X**2), sym, lam)

@@ -136,7 +136,7 @@ def _times(t0, t_end, t_eval):
         raise ValueError(f"t_end = {t_end!r}: must differ from t0 = {t0!r}")
     if t_eval is None:
         return t0, t_end, None
-    te = np.asarray(t_eval, dtype=float)
+    te = np.array(t_eval, dtype=float)          # a writable copy (numba types read-only apart)
     if te.ndim != 1 or te.size == 0 or not np.all(np.isfinite(te)):
         raise ValueError("t_eval: must be a non-empty 1-D sequence of finite times")
     sgn = np.sign(t_end - t0)
@@ -182,7 +182,7 @@ def _events(events, method):
             np.array([e.terminal for e in events], dtype=np.int64))
 
 
-def _tolerances(method, rtol, atol, dt, t0, t_end):
+def _tolerances(method, rtol, atol, dt):
     if method == "rk4":
         if dt is None:
             raise ValueError("dt: required for method='rk4' (the largest step; the steps used "
@@ -224,7 +224,7 @@ def simulate(p: Params, y0, t_end, t_eval=None, method="dop853", rtol=1e-10, ato
     y = _state(y0)
     if y.shape != (2,):
         raise ValueError(f"y0: must have shape (2,), got {y.shape}; use simulate_ensemble")
-    tol = _tolerances(method, rtol, atol, dt, t0, t_end)
+    tol = _tolerances(method, rtol, atol, dt)
     ev = _events(events, method)
     par = np.array(p.values())
     _refuse_cusp(par[None], y[None])
@@ -235,7 +235,7 @@ def simulate(p: Params, y0, t_end, t_eval=None, method="dop853", rtol=1e-10, ato
         steps = kernels.rk4(ys, par, grid, tol, out)
         if not np.all(np.isfinite(out)):
             raise RuntimeError(f"simulate: {kernels.STATUS[kernels.NOT_FINITE]}")
-        t_out, y_out, n_out, crossings, nfev = grid, out, grid.size, (), 4 * steps
+        t_out, y_out, crossings, nfev = grid, out, (), 4 * steps
         if te is not None and te[0] != t0:
             t_out, y_out = grid[1:], out[1:]
     else:
@@ -283,7 +283,10 @@ def _param_rows(params) -> np.ndarray:
 def simulate_ensemble(params, y0s, t_end, t_eval=None, method="rk4", rtol=1e-10, atol=1e-12,
                       dt=None, tangent=False, events=(), *, t0=0.0, max_events=64,
                       max_steps=10**7) -> Ensemble:
-    """Integrate N copies of system (10) at once, over all cores (numba prange).
+    """Integrate N copies of system (10) at once, over all cores.
+
+    rk4 runs in a numba prange loop; dop853 in row chunks on numba.get_num_threads() threads
+    (a nogil kernel: numba's parallel loop around it took ~10 s longer to compile).
 
     params: one Params for all, a sequence of N Params, or an (N, 8) array in Params.NAMES
     order; y0s: (2,) for all or (N, 2).  t_eval: common sample times (default: t_end only).
@@ -302,7 +305,7 @@ def simulate_ensemble(params, y0s, t_end, t_eval=None, method="rk4", rtol=1e-10,
     # writable copies: numba types read-only arrays apart and would compile the kernels again
     pars = np.array(np.broadcast_to(pars, (n, len(NAMES))))
     ys = np.array(np.broadcast_to(_start(y, tangent), (n, 6 if tangent else 2)))
-    tol = _tolerances(method, rtol, atol, dt, t0, t_end)
+    tol = _tolerances(method, rtol, atol, dt)
     ev = _events(events, method)
     te = np.array([t_end]) if te is None else te
     if method == "rk4":

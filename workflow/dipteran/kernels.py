@@ -133,6 +133,49 @@ def _copy(src, dst):
 
 
 # -- RK4 ------------------------------------------------------------------------------------
+@nb.njit(cache=True, inline="always")
+def _rk4_plain(th, om, ta, tb, m, par):
+    """m equal RK4 steps of (theta, omega) from ta to tb, the state in registers (n = 2)."""
+    h = (tb - ta) / m
+    a, b, g, k, x = par[0], par[1], par[2], par[3], par[4]
+    F0 = _force(ta, par)
+    for i in range(m):
+        Fh = _force(ta + (i + 0.5) * h, par)
+        F1 = _force(tb if i == m - 1 else ta + (i + 1) * h, par)
+        k1a, k1b = rhs(th, om, F0, a, b, g, k, x)
+        k2a, k2b = rhs(th + 0.5 * h * k1a, om + 0.5 * h * k1b, Fh, a, b, g, k, x)
+        k3a, k3b = rhs(th + 0.5 * h * k2a, om + 0.5 * h * k2b, Fh, a, b, g, k, x)
+        k4a, k4b = rhs(th + h * k3a, om + h * k3b, F1, a, b, g, k, x)
+        th += h / 6.0 * (k1a + 2.0 * (k2a + k3a) + k4a)
+        om += h / 6.0 * (k1b + 2.0 * (k2b + k3b) + k4b)
+        F0 = F1
+    return th, om
+
+
+@nb.njit(cache=True, inline="always")
+def _rk4_general(y, ta, tb, m, par, k1, k2, k3, k4, yt):
+    """The same m RK4 steps for any state (the tangent system), in place on y."""
+    n = y.shape[0]
+    h = (tb - ta) / m
+    F0 = _force(ta, par)
+    for i in range(m):
+        Fh = _force(ta + (i + 0.5) * h, par)
+        F1 = _force(tb if i == m - 1 else ta + (i + 1) * h, par)
+        _f(F0, y, par, k1)
+        for q in range(n):
+            yt[q] = y[q] + 0.5 * h * k1[q]
+        _f(Fh, yt, par, k2)
+        for q in range(n):
+            yt[q] = y[q] + 0.5 * h * k2[q]
+        _f(Fh, yt, par, k3)
+        for q in range(n):
+            yt[q] = y[q] + h * k3[q]
+        _f(F1, yt, par, k4)
+        for q in range(n):
+            y[q] += h / 6.0 * (k1[q] + 2.0 * (k2[q] + k3[q]) + k4[q])
+        F0 = F1
+
+
 @nb.njit(cache=True)
 def rk4(y0, par, t_points, dt_max, out):
     """Classical RK4: out[k] = y(t_points[k]), out[0] = y0.
@@ -148,26 +191,10 @@ def rk4(y0, par, t_points, dt_max, out):
     for j in range(t_points.shape[0] - 1):
         ta, tb = t_points[j], t_points[j + 1]
         m = max(1, int(math.ceil(abs(tb - ta) / dt_max * (1.0 - 1e-12))))
-        h = (tb - ta) / m
-        F0 = _force(ta, par)
-        for i in range(m):
-            t = ta + i * h
-            t1 = tb if i == m - 1 else ta + (i + 1) * h
-            Fh = _force(t + 0.5 * h, par)
-            F1 = _force(t1, par)
-            _f(F0, y, par, k1)
-            for q in range(n):
-                yt[q] = y[q] + 0.5 * h * k1[q]
-            _f(Fh, yt, par, k2)
-            for q in range(n):
-                yt[q] = y[q] + 0.5 * h * k2[q]
-            _f(Fh, yt, par, k3)
-            for q in range(n):
-                yt[q] = y[q] + h * k3[q]
-            _f(F1, yt, par, k4)
-            for q in range(n):
-                y[q] += h / 6.0 * (k1[q] + 2.0 * (k2[q] + k3[q]) + k4[q])
-            F0 = F1
+        if n == 2:
+            y[0], y[1] = _rk4_plain(y[0], y[1], ta, tb, m, par)
+        else:
+            _rk4_general(y, ta, tb, m, par, k1, k2, k3, k4, yt)
         steps += m
         _copy(y, out[j + 1])
     return steps
@@ -184,28 +211,35 @@ def rk4_ensemble(y0s, pars, t_points, dt_max, out):
 
 # -- DOP853 ---------------------------------------------------------------------------------
 @nb.njit(cache=True)
-def _stages(t, y, h, par, K, yt, first, last):
+def _stages(t, y, h, par, K, first, last):
     """K[s] = f(t + C[s] h, y + h sum_{j<s} A[s, j] K[j]) for first <= s < last.
 
-    The plain system (n = 2) keeps both sums in registers and calls rhs directly: 2.4x faster
-    than the general loop, which the tangent system (n = 6) takes."""
-    n = y.shape[0]
+    One branch per state size (2: the system, 6: with the tangent system), with the sums in
+    registers and the generated RHS called on scalars: 2.4x faster than a loop over components
+    through a scratch array."""
+    a, b, g, k, x = par[0], par[1], par[2], par[3], par[4]
     for s in range(first, last):
         F = _force(t + _C[s] * h, par)
-        if n == 2:
-            acc0 = acc1 = 0.0
+        if y.shape[0] == 2:
+            s0 = s1 = 0.0
             for j in range(s):
-                acc0 += _A[s, j] * K[j, 0]
-                acc1 += _A[s, j] * K[j, 1]
-            K[s, 0], K[s, 1] = rhs(y[0] + h * acc0, y[1] + h * acc1, F, par[0], par[1],
-                                   par[2], par[3], par[4])
-            continue
-        for q in range(n):
-            acc = 0.0
+                c = _A[s, j]
+                s0 += c * K[j, 0]
+                s1 += c * K[j, 1]
+            K[s, 0], K[s, 1] = rhs(y[0] + h * s0, y[1] + h * s1, F, a, b, g, k, x)
+        else:
+            s0 = s1 = s2 = s3 = s4 = s5 = 0.0
             for j in range(s):
-                acc += _A[s, j] * K[j, q]
-            yt[q] = y[q] + h * acc
-        _f(F, yt, par, K[s])
+                c = _A[s, j]
+                s0 += c * K[j, 0]
+                s1 += c * K[j, 1]
+                s2 += c * K[j, 2]
+                s3 += c * K[j, 3]
+                s4 += c * K[j, 4]
+                s5 += c * K[j, 5]
+            r = rhs_tangent(y[0] + h * s0, y[1] + h * s1, F, a, b, g, k, x, y[2] + h * s2,
+                            y[3] + h * s3, y[4] + h * s4, y[5] + h * s5)
+            K[s, 0], K[s, 1], K[s, 2], K[s, 3], K[s, 4], K[s, 5] = r
 
 
 @nb.njit(cache=True)
@@ -236,9 +270,9 @@ def _initial_step(t0, y, f0, t_end, par, rtol, atol, direction, yt, f1):
 
 
 @nb.njit(cache=True)
-def _dense_coefficients(t, y, y_new, h, par, K, yt, Fd):
+def _dense_coefficients(t, y, y_new, h, par, K, Fd):
     """The 7th-order interpolant of the step (t, t + h): three extra stages, then Fd (7, n)."""
-    _stages(t, y, h, par, K, yt, _NS + 1, _A.shape[0])
+    _stages(t, y, h, par, K, _NS + 1, _A.shape[0])
     n = y.shape[0]
     for q in range(n):
         dy = y_new[q] - y[q]
@@ -365,7 +399,7 @@ def dop853(y0, t0, t_end, par, rtol, atol, first_step, max_steps, t_eval, ev_var
             h = t_new - t
             h_abs = abs(h)
             # stage _NS has A[_NS, :_NS] = B and C[_NS] = 1: it is f(t + h, y_new) (FSAL)
-            _stages(t, y, h, par, K, yt, 1, _NS + 1)
+            _stages(t, y, h, par, K, 1, _NS + 1)
             for q in range(n):
                 acc = 0.0
                 for j in range(_NS):
@@ -406,7 +440,7 @@ def dop853(y0, t0, t_end, par, rtol, atol, first_step, max_steps, t_eval, ev_var
             if not ((up and ev_dir[e] >= 0) or (down and ev_dir[e] <= 0)):
                 continue
             if not dense:
-                _dense_coefficients(t, y, y_new, h, par, K, yt, Fd)
+                _dense_coefficients(t, y, y_new, h, par, K, Fd)
                 nfev += 3
                 dense = True
             x = _event_root(y, Fd, ev_var[e], ev_value[e], g0, g1)
@@ -444,7 +478,7 @@ def dop853(y0, t0, t_end, par, rtol, atol, first_step, max_steps, t_eval, ev_var
                     _copy(y_new, y_out[n_out])
                 else:
                     if not dense:
-                        _dense_coefficients(t, y, y_new, h, par, K, yt, Fd)
+                        _dense_coefficients(t, y, y_new, h, par, K, Fd)
                         nfev += 3
                         dense = True
                     _dense_state((t_eval[n_out] - t) / h, y, Fd, y_out[n_out])

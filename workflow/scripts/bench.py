@@ -6,8 +6,9 @@
     the same RK4 vectorised in numpy, and solve_ivp DOP853 at the loosest tolerance that is as
     accurate as the RK4 ensemble (timed on a subset, scaled to 10^4);
 (c) the cost of compiling the kernels (fresh numba cache) against loading them from the cache.
-Errors are final-state errors against a tight reference (our DOP853 at rtol 1e-14, checked
-against solve_ivp at the same tolerance).  Times are the best of several runs, after a warm-up
+Errors are final-state errors against a tight reference (our DOP853 at rtol 3e-14, checked
+against solve_ivp at the same tolerance); for the ensemble, the median over the runs (a few runs
+start near a basin boundary, where any error is amplified, and the max is printed too).  Times are the best of several runs, after a warm-up
 call, so they exclude compilation.  Run on an otherwise idle machine: the load is printed.
 """
 from __future__ import annotations
@@ -29,17 +30,21 @@ from dipteran import kernels, numeric
 P = D.Params(alpha=1.0, beta=1.5, gamma=0.0, kappa=1.0, xi=0.05, M0=0.3, Omega=1.2)
 PERIOD = 2 * np.pi / P.Omega
 Y0 = (0.5, 0.0)
-REF = dict(rtol=1e-14, atol=1e-14)
+REF = dict(rtol=3e-14, atol=1e-14)            # scipy raises rtol below 2.2e-14 to that
 
 
 def best(fn, repeat):
-    """(best wall time of `repeat` calls, last result)."""
-    times, out = [], None
+    """(best CPU time of this process, best wall time, last result) over `repeat` calls.
+
+    CPU time is what the rates and speed-ups use: on a machine shared with other jobs it is
+    the work done, where wall time also counts waiting for a core."""
+    cpu, wall, out = [], [], None
     for _ in range(repeat):
-        t0 = time.perf_counter()
+        c0, w0 = time.process_time(), time.perf_counter()
         out = fn()
-        times.append(time.perf_counter() - t0)
-    return min(times), out
+        cpu.append(time.process_time() - c0)
+        wall.append(time.perf_counter() - w0)
+    return min(cpu), min(wall), out
 
 
 def numpy_rhs():
@@ -55,10 +60,15 @@ def _jit_rhs(t, y, par):
     return np.array([d0, d1])
 
 
-def row(name, seconds, nfev, err, base=None):
-    speed = f"{base / seconds:8.1f}x" if base else " " * 9
-    print(f"  {name:<44s} {seconds * 1e3:10.2f} ms {nfev:>11,d} {nfev / seconds:10.3g}/s"
-          f"  err {err:8.1e} {speed}")
+def row(name, cpu, wall, nfev, err, base=None):
+    err = f"{err:8.1e}" if isinstance(err, float) else err
+    speed = f"{base / cpu:8.1f}x" if base else ""
+    print(f"  {name:<46s} {cpu * 1e3:10.2f} {wall * 1e3:10.2f} {nfev:>11,d} {nfev / cpu:9.3g}"
+          f"  {err} {speed}")
+
+
+HEAD = (f"  {'':<46s} {'CPU ms':>10s} {'wall ms':>10s} {'RHS evals':>11s} {'RHS/CPU s':>9s}"
+        f"  {'error':>8s}")
 
 
 def single():
@@ -67,24 +77,27 @@ def single():
     ref = D.simulate(P, Y0, T, t_eval=[T], **REF).y[-1]
     fun = numpy_rhs()
     ref_scipy = solve_ivp(fun, (0, T), Y0, method="DOP853", **REF).y[:, -1]
-    print(f"  reference: ours at rtol = atol = 1e-14; solve_ivp at the same tolerance differs by "
+    print(f"  reference: ours at rtol 3e-14, atol 1e-14; solve_ivp at the same tolerance differs by "
           f"{np.abs(ref - ref_scipy).max():.1e}")
     par = np.array(P.values())
     jit = lambda t, y: _jit_rhs(t, y, par)
     jit(0.0, np.array(Y0))
-    print(f"  {'':<44s} {'time':>13s} {'RHS evals':>11s} {'RHS/s':>12s}  {'error':>12s} speed-up")
+    print(HEAD + " speed-up (CPU)")
     for tol in (1e-8, 1e-10, 1e-12):
-        ours_t, ours = best(lambda: D.simulate(P, Y0, T, t_eval=[T], rtol=tol, atol=tol), 20)
-        sp_t, sp = best(lambda: solve_ivp(fun, (0, T), Y0, method="DOP853", rtol=tol, atol=tol), 2)
-        jit_t, spj = best(lambda: solve_ivp(jit, (0, T), Y0, method="DOP853", rtol=tol, atol=tol), 2)
+        ours_c, ours_w, ours = best(lambda: D.simulate(P, Y0, T, t_eval=[T], rtol=tol, atol=tol),
+                                    20)
+        sp_c, sp_w, sp = best(lambda: solve_ivp(fun, (0, T), Y0, method="DOP853", rtol=tol,
+                                                atol=tol), 3)
+        jit_c, jit_w, spj = best(lambda: solve_ivp(jit, (0, T), Y0, method="DOP853", rtol=tol,
+                                                   atol=tol), 3)
         print(f"  rtol = atol = {tol:.0e}")
-        row("solve_ivp DOP853, numpy RHS (numeric.py)", sp_t, sp.nfev,
-            np.abs(sp.y[:, -1] - ref).max())
-        row("solve_ivp DOP853, numba-compiled RHS", jit_t, spj.nfev,
-            np.abs(spj.y[:, -1] - ref).max())
-        row("dipteran.simulate DOP853 (numba kernel)", ours_t, ours.nfev,
-            np.abs(ours.y[-1] - ref).max(), base=sp_t)
-        print(f"  {'':<44s} speed-up over solve_ivp with the numba RHS: {jit_t / ours_t:.1f}x")
+        row("solve_ivp DOP853, numpy RHS (numeric.py)", sp_c, sp_w, sp.nfev,
+            float(np.abs(sp.y[:, -1] - ref).max()))
+        row("solve_ivp DOP853, numba-compiled RHS", jit_c, jit_w, spj.nfev,
+            float(np.abs(spj.y[:, -1] - ref).max()))
+        row("dipteran.simulate DOP853 (numba kernel)", ours_c, ours_w, ours.nfev,
+            float(np.abs(ours.y[-1] - ref).max()), base=sp_c)
+        print(f"  {'':<46s} speed-up over solve_ivp with the numba RHS: {jit_c / ours_c:.0f}x")
 
 
 def numpy_rk4(pars, y0s, T, steps):
@@ -114,36 +127,49 @@ def ensemble():
     N, steps = len(y0s), int(round(T / dt))
     threads = numba.get_num_threads()
     print(f"\n(b) ensemble of {N:,d} trajectories, 20 forcing periods (T = {T:.2f}), RK4 with "
-          f"dt = period/100 ({steps} steps)")
-    sub = np.arange(0, N, 10)                  # errors on every 10th run (1,000 runs)
+          f"dt = period/100 ({steps} steps); error = median (max) over every 10th run")
+    sub = np.arange(0, N, 10)
     ref = D.simulate_ensemble(P, y0s[sub], T, method="dop853", rtol=1e-13, atol=1e-13).y_final
+    errors = lambda y: np.abs(y - ref).max(axis=1)
+    err_text = lambda e: f"{np.median(e):8.1e} ({e.max():.0e})"
     D.simulate_ensemble(P, y0s[:8], T, dt=dt)
-    ours_t, ours = best(lambda: D.simulate_ensemble(P, y0s, T, dt=dt), 3)
-    err = np.abs(ours.y_final[sub] - ref).max()
+    ours_c, ours_w, ours = best(lambda: D.simulate_ensemble(P, y0s, T, dt=dt), 3)
+    numba.set_num_threads(1)
+    one_c, one_w, _ = best(lambda: D.simulate_ensemble(P, y0s, T, dt=dt), 2)
+    numba.set_num_threads(threads)
+    ours_err = errors(ours.y_final[sub])
     pars = np.tile(P.values(), (N, 1))
-    np_t, np_y = best(lambda: numpy_rk4(pars, y0s, T, steps), 1)
-    print(f"  {'':<44s} {'time':>13s} {'RHS evals':>11s} {'RHS/s':>12s}  {'error':>12s} speed-up")
-    row("numpy RK4, vectorised over the ensemble", np_t, 4 * steps * N,
-        np.abs(np_y[sub] - ref).max())
-    # solve_ivp: the loosest tolerance that is as accurate as RK4, on 20 runs, scaled to N
-    few = sub[:: len(sub) // 20][:20]
+    np_c, np_w, np_y = best(lambda: numpy_rk4(pars, y0s, T, steps), 1)
+    print(HEAD + " median (max)  speed-up (CPU)")
+    row("numpy RK4, vectorised over the ensemble", np_c, np_w, 4 * steps * N,
+        err_text(errors(np_y[sub])))
+    # solve_ivp: the loosest tolerance whose median error is no larger than RK4's, on 20 runs
+    few = np.arange(0, len(sub), len(sub) // 20)[:20]
     fun = numpy_rhs()
     for tol in (1e-6, 1e-7, 1e-8, 1e-9, 1e-10, 1e-11):
-        t0 = time.perf_counter()
-        sols = [solve_ivp(fun, (0, T), y0s[i], method="DOP853", rtol=tol, atol=tol) for i in few]
-        sp_t = (time.perf_counter() - t0) * N / len(few)
-        sp_err = max(np.abs(s.y[:, -1] - ref[list(sub).index(i)]).max() for s, i in zip(sols, few))
-        if sp_err <= np.abs(ours.y_final[few] - ref[[list(sub).index(i) for i in few]]).max():
+        c0, w0 = time.process_time(), time.perf_counter()
+        sols = [solve_ivp(fun, (0, T), y0s[sub[i]], method="DOP853", rtol=tol, atol=tol)
+                for i in few]
+        sp_c = (time.process_time() - c0) * N / len(few)
+        sp_w = (time.perf_counter() - w0) * N / len(few)
+        sp_err = np.array([np.abs(s.y[:, -1] - ref[i]).max() for s, i in zip(sols, few)])
+        if np.median(sp_err) <= np.median(ours_err[few]):
             break
-    row(f"solve_ivp DOP853 rtol=atol={tol:.0e}, x{N // len(few)} of 20", sp_t,
-        sum(s.nfev for s in sols) * N // len(few), sp_err)
-    row(f"dipteran.simulate_ensemble RK4 ({threads} threads)", ours_t, ours.nfev, err, base=np_t)
-    print(f"  {'':<44s} per core: {ours.nfev / ours_t / threads:.3g} RHS/s;"
-          f" speed-up over solve_ivp: {sp_t / ours_t:.0f}x; |numba - numpy RK4| = "
-          f"{np.abs(ours.y_final - np_y).max():.1e}")
-    tan_t, tan = best(lambda: D.simulate_ensemble(P, y0s, T, dt=dt, tangent=True), 2)
-    print(f"  with the tangent-linear system (6 components): {tan_t * 1e3:.0f} ms, "
-          f"{tan.nfev / tan_t / threads:.3g} RHS+tangent evals/s per core")
+    row(f"solve_ivp DOP853 rtol=atol={tol:.0e} (20 runs x{N // len(few)})", sp_c, sp_w,
+        sum(s.nfev for s in sols) * N // len(few),
+        f"{np.median(sp_err):8.1e} ({sp_err.max():.0e}); RK4 on these: "
+        f"{np.median(ours_err[few]):.1e}")
+    row("dipteran.simulate_ensemble RK4, 1 thread", one_c, one_w, ours.nfev, err_text(ours_err),
+        base=np_c)
+    row(f"dipteran.simulate_ensemble RK4, {threads} threads", ours_c, ours_w, ours.nfev,
+        err_text(ours_err), base=np_c)
+    print(f"  per core (RHS evals per CPU second): {ours.nfev / one_c:.3g} on 1 thread, "
+          f"{ours.nfev / ours_c:.3g} on {threads} (wall: {ours.nfev / ours_w:.3g}/s in all); "
+          f"over solve_ivp: {sp_c / ours_c:.0f}x; |numba - numpy RK4| median "
+          f"{np.median(np.abs(ours.y_final - np_y)):.0e}")
+    tan_c, tan_w, tan = best(lambda: D.simulate_ensemble(P, y0s, T, dt=dt, tangent=True), 2)
+    print(f"  with the tangent-linear system (6 components): {tan_w * 1e3:.0f} ms wall, "
+          f"{tan.nfev / tan_c:.3g} evaluations per CPU second")
 
 
 _PROBE = """

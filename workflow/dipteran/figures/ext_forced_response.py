@@ -71,6 +71,11 @@ def _amplitude_panel(ax, r, case, frames, letter, zoom=None):
         ax.set_xlim(*zoom)
     else:
         ax.set_xlim(case["Omega"]["min"], case["Omega"]["max"])
+    ax.plot([], [], "kx", ms=6, mew=1.2, label="fold (shooting)")
+    if any(b.period_doublings for b in r.branches):
+        ax.plot([], [], "kD", ms=4, mfc="w", label="period doubling")
+    if not all(np.all(sw.settled) for sw in r.sweeps):
+        ax.plot([], [], "k^", ms=3.2, mfc="none", ls="none", label="hollow: sweep unsettled")
     ax.set_ylim(0, 1.12 * top)
     ax.set_xlabel(r"$\Omega_0$")
     ax.set_ylabel(r"fundamental amplitude of $\theta$")
@@ -113,8 +118,8 @@ def _escape_panel(ax, r, letter, frames, name):
     ax.axhline(-r.fit.center, color="0.5", lw=0.6, ls="-.")
     ax.set_xlabel(r"$T$ in forcing periods")
     ax.set_ylabel(r"$\theta$")
-    ax.set_title(rf"escape at $\Omega_0={q.Omega:g}$ from the 2T state at "
-                 rf"{jump.jump.Omega_before:g} (saddle $\theta=0$, wells dash-dot)")
+    ax.set_title(rf"down sweep: escape at $\Omega_0={q.Omega:g}$ from the state at "
+                 rf"{jump.jump.Omega_before:g}" "\n" r"(solid: saddle; dash-dot: the two wells)")
     frames.append(plotting.tidy(letter, f"{name}:escape_theta", t / T, th))
     plotting.panel_letter(ax, letter)
 

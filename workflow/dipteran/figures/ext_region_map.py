@@ -5,7 +5,7 @@ import numpy as np
 
 from .. import plotting
 from ..bifurcation import bifurcation_sets
-from ..regions import LABELS, region_map
+from ..regions import region_map
 from . import parts
 
 SECTION = "Section 4: bifurcation"
@@ -26,16 +26,11 @@ def run(cfg: dict, out: dict):
             labels = region_map(A, B, gamma)
             parts.region_image(ax, A, B, labels)
             parts.label_regions(ax, A, B, labels)
-            for lab in LABELS:
-                sel = labels == lab
-                if sel.any():
-                    frames.append(plotting.tidy(letter, f"region:{lab}", A[sel], B[sel],
-                                                np.full(sel.sum(), gamma)))
+            frames += parts.region_runs(letter, A, B, labels)
             for name, curves in bifurcation_sets(gamma, a, b).items():
                 for i, c in enumerate(curves):
                     ax.plot(c[:, 0], c[:, 1], label=name if i == 0 else None, **SET_STYLE[name])
-                    frames.append(plotting.tidy(letter, f"{name}:branch{i}", c[:, 0], c[:, 1],
-                                                np.full(len(c), gamma)))
+                    frames.append(plotting.tidy(letter, f"{name}:branch{i}", c[:, 0], c[:, 1]))
             ax.set(xlabel=r"$\alpha$", ylabel=r"$\beta$", xlim=(a[0], a[-1]), ylim=(b[0], b[-1]),
                    aspect="equal", title=rf"$\gamma={gamma:g}$")
             if ax.get_legend_handles_labels()[0]:

@@ -44,17 +44,19 @@ def _surface(ax, a_s, b_s, gamma, letter):
         k2 = evaluate_grid("K2", 0.0, alpha=A, beta=B, gamma=gamma)
     exists = (A * B + gamma > 0) & (np.abs(c3) < 1)
     th3 = np.where(exists, np.arccos(np.clip(c3, -1, 1)), np.nan)
-    frames = [plotting.tidy(letter, "theta3", A, B, th3)]
+    frames = [plotting.tidy(letter, "theta3", A[exists], B[exists], th3[exists])]
     for sign in (1, -1):
         ax.plot_surface(A, B, np.ma.masked_invalid(sign * th3), cmap="viridis", vmin=-np.pi,
                         vmax=np.pi, linewidth=0, antialiased=False, rcount=len(b_s),
-                        ccount=len(a_s))
+                        ccount=len(a_s), rasterized=True)
     for k, levels, name in ((k1, [0.0], "theta1"), (k2, [np.pi, -np.pi], "theta2")):
         center = np.where(k > 0, 1.0, np.nan)
         for z in levels:
             ax.plot_surface(A, B, z * center, color="0.6", alpha=0.3, linewidth=0,
-                            antialiased=True, rcount=len(b_s), ccount=len(a_s))
-        frames.append(plotting.tidy(letter, f"{name}:center", A, B, levels[0] * center))
+                            antialiased=True, rcount=len(b_s), ccount=len(a_s), rasterized=True)
+        sel = k > 0                                   # the cells where theta1 / theta2 is a center
+        frames.append(plotting.tidy(letter, f"{name}:center", A[sel], B[sel],
+                                    np.full(sel.sum(), float(levels[0]))))
     ax.set(xlabel=r"$\alpha$", ylabel=r"$\beta$", zlabel=r"$\theta$")
     ax.set_zticks(*parts.THETA_TICKS)
     ax.set_title(rf"$\gamma={gamma:g}$: $\theta_{{3,4}}$ (colour), centers $\theta_{{1,2}}$ (grey)")

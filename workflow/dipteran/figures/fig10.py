@@ -39,7 +39,7 @@ def run(cfg: dict, out: dict):
                 step = max(1, len(a_s) // 20)
                 ax.plot_wireframe(A[::step, ::step], B[::step, ::step],
                                   np.ma.masked_invalid(Gp[::step, ::step]), color="C3",
-                                  linewidth=0.6, linestyle="--")
+                                  linewidth=0.6, linestyle="--", rasterized=True)
                 ax.plot([], [], color="C3", label="as printed, Eq. (24)",
                         **plotting.PRINTED_STYLE)
                 ax.legend(loc="upper right")
@@ -67,8 +67,7 @@ def _plane(ax, a_p, b_p, gamma, letter):
     labels = region_map(A, B, gamma)
     parts.region_image(ax, A, B, labels)
     parts.label_regions(ax, A, B, labels)
-    frames = [plotting.tidy(letter, f"region:{lab}", A[labels == lab], B[labels == lab])
-              for lab in np.unique(labels)]
+    frames = parts.region_runs(letter, A, B, labels)
     for name, curves in bifurcation_sets(gamma, a_p, b_p).items():
         for i, c in enumerate(curves):
             ax.plot(c[:, 0], c[:, 1], label=name if i == 0 else None, **SET_STYLE[name])

@@ -54,9 +54,8 @@ def _multivalued(cfg, eps, n=121):
     """Number of amplitudes of the derived relation on an (s, xi) grid (3: the jump region)."""
     s = np.linspace(0.01, cfg["s_max"], n)
     xis = np.linspace(cfg["xi"]["min"], cfg["xi"]["max"], n)
-    count = np.array([[len(duffing.amplitudes(sv, x, eps, cfg["kappa"], cfg["B"]))
-                       for sv in s] for x in xis])
-    return np.meshgrid(s, xis)[0], np.meshgrid(s, xis)[1], count
+    S, XI = np.meshgrid(s, xis)
+    return S, XI, duffing.solution_count(S, XI, eps, cfg["kappa"], cfg["B"])
 
 
 def _curve(A, xi, eps, cfg, form):
@@ -115,7 +114,8 @@ def run(cfg: dict, out: dict):
             if np.any(count == 3):
                 ax.contourf(Sg, Xg, (count == 3).astype(float), levels=[0.5, 1.5],
                             zdir="z", offset=0.0, colors=["tab:red"], alpha=0.45)
-            frames.append(plotting.tidy(la, "multivalued", Sg, Xg, count))
+            multi = count == 3
+            frames.append(plotting.tidy(la, "multivalued", Sg[multi], Xg[multi], count[multi]))
             for form, style in (("derived", dict(color="k", lw=1.0)),
                                 ("printed", dict(color="k", **plotting.PRINTED_STYLE))):
                 sb = duffing.backbone(A_bb, eps, kappa, form)

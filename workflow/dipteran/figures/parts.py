@@ -41,7 +41,8 @@ def theta_axis(ax, axis: str = "x", lim=(-np.pi, np.pi)):
 
 def surface(ax, X, Y, Z, labels, clip=None, cmap="viridis", view=(28, -60), diagonal=False):
     """A 3D surface; NaN cells are left out; values outside clip = (lo, hi) are held at the
-    clip level (drawn flat, the caption says so). labels: (x, y, z) axis labels.
+    clip level (drawn flat, the caption says so). labels: (x, y, z) axis labels. Rasterized
+    in the SVG (a vector surface of thousands of facets is megabytes and no sharper).
     diagonal: draw each grid cell as two triangles split along its (i, j)-(i+1, j+1) diagonal,
     so that a crease along the grid diagonal (the cusp alpha = beta) stays sharp."""
     Zp = np.array(Z, float)
@@ -52,10 +53,12 @@ def surface(ax, X, Y, Z, labels, clip=None, cmap="viridis", view=(28, -60), diag
         k = np.arange(ny * nx).reshape(ny, nx)
         a, b, c, d = k[:-1, :-1].ravel(), k[:-1, 1:].ravel(), k[1:, :-1].ravel(), k[1:, 1:].ravel()
         tri = Triangulation(np.ravel(X), np.ravel(Y), np.r_[np.c_[a, b, d], np.c_[a, d, c]])
-        ax.plot_trisurf(tri, Zp.ravel(), cmap=cmap, linewidth=0, antialiased=False)
+        ax.plot_trisurf(tri, Zp.ravel(), cmap=cmap, linewidth=0, antialiased=False,
+                        rasterized=True)
     else:
         ax.plot_surface(X, Y, np.ma.masked_invalid(Zp), cmap=cmap, linewidth=0,
-                        antialiased=False, rcount=Zp.shape[0], ccount=Zp.shape[1])
+                        antialiased=False, rcount=Zp.shape[0], ccount=Zp.shape[1],
+                        rasterized=True)
     ax.set_xlabel(labels[0])
     ax.set_ylabel(labels[1])
     ax.set_zlabel(labels[2])
@@ -75,6 +78,20 @@ def label_regions(ax, A, B, labels, names=("I", "II", "III", "IV")):
         a, b = A[sel], B[sel]
         i = np.argmin((a - a.mean()) ** 2 + (b - b.mean()) ** 2)
         ax.text(a[i], b[i], name, ha="center", va="center", fontweight="bold", fontsize=10)
+
+
+def region_runs(letter: str, A, B, labels):
+    """The region labels of a grid as runs along alpha, one tidy row per run: series
+    "region:LABEL", x = first alpha, y = beta, z = last alpha of the run (the grid's alpha
+    values between x and z carry the label). A few thousand rows instead of one per cell."""
+    rows = {}
+    for j in range(labels.shape[0]):
+        lab = labels[j]
+        starts = np.flatnonzero(np.r_[True, lab[1:] != lab[:-1]])
+        ends = np.r_[starts[1:] - 1, len(lab) - 1]
+        for s, e in zip(starts, ends):
+            rows.setdefault(lab[s], []).append((A[j, s], B[j, s], A[j, e]))
+    return [plotting.tidy(letter, f"region:{lab}", *np.array(r).T) for lab, r in sorted(rows.items())]
 
 
 def region_image(ax, A, B, labels):

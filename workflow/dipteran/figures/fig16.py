@@ -1,0 +1,37 @@
+"""Fig. 16: the double-well Duffing approximation (50): Hamiltonian H_3 of Eq. (51) (a first
+integral only for kappa = 1, drawn as kappa omega^2/2 + ...) and its phase portrait, with the
+printed homoclinic orbit (52) dashed."""
+import numpy as np
+import sympy as sp
+
+from .. import printed
+from ..elliptic import double_well_duffing
+from ..params import Params
+from ..symbols import T, theta_3
+from .approximation import draw, printed_level, printed_orbit
+
+SECTION = "Section 5: chaos (approximations)"
+
+
+def run(cfg: dict, out: dict):
+    p = Params(cfg["alpha"], cfg["beta"], cfg["gamma"], cfg["kappa"])
+    duff = double_well_duffing(p)
+    th3 = float(np.sqrt(duff.a))
+    hom = [sp.lambdify(T, printed.part(f"52.{x}").expr.rhs.subs(theta_3, th3), "numpy")
+           for x in ("theta", "omega")]
+    curves = []
+    for sign in (1, -1):       # the printed loop (52) and its mirror image
+        th, om = printed_orbit(*hom)
+        curves.append((sign * th, sign * om))
+    th_p = np.r_[curves[0][0], np.nan, curves[1][0]]
+    om_p = np.r_[curves[0][1], np.nan, curves[1][1]]
+    window = 1.45 * np.sqrt(2) * th3
+    shown = [(rf"as printed, Eq. (52), $\theta_3={th3:.4g}$", th_p, om_p)]
+    if p.kappa != 1.0:          # H_3 as printed (unit inertia) is not conserved: its separatrix
+        V3 = lambda x: (x**2 - th3**2) ** 2 / 4
+        th, om = printed_level(V3, 1.0, th3**4 / 4, np.linspace(-window, window, 801))
+        shown.append(("as printed, Eq. (51), separatrix", th, om))
+    title = (rf"(50): $\kappa\ddot\theta = -\theta(\theta-\theta_3)(\theta-\theta_4)$, "
+             rf"$\theta_{{3,4}} = \pm{th3:.4g}$ ($\alpha={p.alpha:g},\ \beta={p.beta:g}$), "
+             rf"$\kappa={p.kappa:g}$")
+    return draw(cfg, out, duff, -duff.a**2 / (4 * duff.b), [-th3, th3], title, shown, window)
