@@ -295,6 +295,7 @@ P = FORCED[0]
     (lambda: D.simulate({"alpha": 1}, (0.5, 0.1), 1.0), "^p:"),
     (lambda: D.simulate(D.Params(alpha=1.2, beta=1.2), (0.0, 0.1), 1.0), "^y0"),
     (lambda: D.Event("phi"), "^Event.variable"),
+    (lambda: D.Event("omega", "zero"), "^Event.value"),
     (lambda: D.Event("omega", direction=2), "^Event.direction"),
     (lambda: D.Event("omega", terminal=-1), "^Event.terminal"),
     (lambda: D.simulate_ensemble(np.ones((3, 7)), (0.5, 0.1), 1.0, dt=0.1), "^params"),

@@ -26,8 +26,9 @@ VARIABLES = ("theta", "omega")
 class Event:
     """A zero crossing y[variable] = value, located on DOP853's dense output.
 
-    direction: +1 rising only, -1 falling only, 0 both.  terminal: stop the integration at the
-    terminal-th crossing (0: never stop).  A start exactly on the surface is not a crossing.
+    direction: +1 rising only, -1 falling only, 0 both (in the order of integration).
+    terminal: stop the integration at the terminal-th crossing (0: never stop).  A start
+    exactly on the surface is not a crossing.  Located to ~1e-10 at rtol = atol = 1e-12.
     """
 
     variable: str = "omega"
@@ -38,8 +39,7 @@ class Event:
     def __post_init__(self):
         if self.variable not in VARIABLES:
             raise ValueError(f"Event.variable = {self.variable!r}: must be one of {VARIABLES}")
-        if not np.isfinite(self.value) or isinstance(self.value, bool):
-            raise ValueError(f"Event.value = {self.value!r}: must be a finite number")
+        _number("Event.value", self.value)
         if self.direction not in (-1, 0, 1):
             raise ValueError(f"Event.direction = {self.direction!r}: must be -1, 0 or +1")
         if isinstance(self.terminal, bool) or not isinstance(self.terminal, int) \
@@ -73,8 +73,8 @@ class EnsembleCrossings:
 class Trajectory:
     """t (m,), y (m, 2) = (theta, omega) rows, Phi (m, 2, 2) or None, one Crossings per Event.
 
-    status 'ok' unless the integration ended early (then simulate has raised); nfev counts the
-    right-hand-side evaluations (a tangent evaluation counts once).
+    nfev counts the right-hand-side evaluations (one with the tangent system counts once),
+    nsteps the accepted steps; method is "dop853" or "rk4".
     """
 
     t: np.ndarray
@@ -241,7 +241,7 @@ def simulate(p: Params, y0, t_end, t_eval=None, method="dop853", rtol=1e-10, ato
     else:
         max_steps = int(_number("max_steps", max_steps, positive=True))
         (t_out, y_out, n_out, hit_t, hit_e, hit_y, t_fin, y_fin, status, nfev,
-         steps) = kernels.dop853(ys, t0, t_end, par, *tol, 0.0, max_steps,
+         steps) = kernels.dop853(ys, t0, t_end, par, *tol, max_steps,
                                  np.empty(0) if te is None else te, *ev)
         if status != kernels.OK:
             raise RuntimeError(f"simulate: {kernels.STATUS[status]} at t = {t_fin} "

@@ -59,14 +59,6 @@ def rhs_tangent(theta, omega, F, alpha, beta, gamma, kappa, xi, p00, p01, p10, p
     return (omega, -inv_kappa*(-F + gamma*x0 - r*x2 + x2 + x5*x8), p10, p11, -inv_kappa*(p00*x12 + p10*x9), -inv_kappa*(p01*x12 + p11*x9),)
 
 
-@nb.njit(cache=True, inline="always")
-def trace_jacobian(theta, alpha, beta, kappa, xi):
-    """trace J = -(damping coefficient)/kappa (Liouville: d ln det Phi/dT)."""
-    inv_kappa = 1.0/kappa
-    r = 1/math.sqrt(4*alpha*beta*((math.sin((0.5)*theta))*(math.sin((0.5)*theta))) + ((alpha - beta)*(alpha - beta)))
-    return (-2*(alpha*alpha)*(beta*beta)*inv_kappa*(r*r)*xi*((math.sin(theta))*(math.sin(theta))),)
-
-
 # ---- END GENERATED ----
 
 #: status codes of the kernels
@@ -339,8 +331,8 @@ def _grow(a):
 
 
 @nb.njit(cache=True)
-def dop853(y0, t0, t_end, par, rtol, atol, first_step, max_steps, t_eval, ev_var, ev_value,
-           ev_dir, ev_stop):
+def dop853(y0, t0, t_end, par, rtol, atol, max_steps, t_eval, ev_var, ev_value, ev_dir,
+           ev_stop):
     """Adaptive DOP853 from (t0, y0) towards t_end.
 
     t_eval: sorted (in the direction of integration) sample times, or empty to return every
@@ -379,9 +371,8 @@ def dop853(y0, t0, t_end, par, rtol, atol, first_step, max_steps, t_eval, ev_var
         g_old[e] = y[ev_var[e]] - ev_value[e]
     _f_at(t, y, par, K[0])
     nfev, steps, status = 1, 0, OK
-    h_abs = first_step if first_step > 0.0 else _initial_step(
-        t0, y, K[0], t_end, par, rtol, atol, direction, yt, K[1])
-    nfev += 0 if first_step > 0.0 else 1
+    h_abs = _initial_step(t0, y, K[0], t_end, par, rtol, atol, direction, yt, K[1])
+    nfev += 1
     while direction * (t_end - t) > 0.0:
         if steps >= max_steps:
             status = MAX_STEPS
@@ -505,8 +496,8 @@ def dop853_rows(lo, hi, y0s, t0, t_end, pars, rtol, atol, max_steps, t_eval, ev_
     Releases the GIL, so threads can run disjoint row ranges at once (integrate.py does)."""
     for i in range(lo, hi):
         (_, y_out, _, hit_t, hit_e, hit_y, t_f, y_f, st, nf, _) = dop853(
-            y0s[i], t0, t_end, pars[i], rtol, atol, 0.0, max_steps, t_eval, ev_var, ev_value,
-            ev_dir, ev_stop)
+            y0s[i], t0, t_end, pars[i], rtol, atol, max_steps, t_eval, ev_var, ev_value, ev_dir,
+            ev_stop)
         status[i], nfev[i], t_fin[i] = st, nf, t_f
         if st != OK:
             continue

@@ -15,10 +15,12 @@ RESULTS = "results"
 DERIVATIONS = f"{RESULTS}/derivations/derivations.md"
 AUDIT = f"{RESULTS}/tables/equation_audit.csv"
 REPORT = [f"{RESULTS}/report/index.html", f"{RESULTS}/report/README.md"]
-#: figure -> paper section (the report's category): every configured figure, in paper order;
+#: figure -> paper section (the report's category): every configured figure, in paper order
+#: (by section, paper figures before extensions);
 #: one rule per figure is generated from this registry (figures.smk)
-FIGURES = {name: import_module(f"dipteran.figures.{name}").SECTION
-           for name in sorted(config["figures"])}
+_SECTIONS = {name: import_module(f"dipteran.figures.{name}").SECTION for name in config["figures"]}
+FIGURES = {name: _SECTIONS[name] for name in sorted(
+    _SECTIONS, key=lambda n: (_SECTIONS[n], n.startswith("ext_"), n))}
 LIB = [str(p) for p in Path(workflow.basedir, "workflow", "dipteran").rglob("*.py")]
 
 

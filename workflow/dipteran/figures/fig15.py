@@ -14,13 +14,20 @@ SHEETS = ("lower", "upper")          # s_-(A) left of the backbone, s_+(A) right
 UNSTABLE_GREY = (0.78, 0.78, 0.78, 1.0)
 
 
-def _peak(xi, eps, kappa, B, A_max):
-    """The largest amplitude at damping xi (where the two sheets meet), capped at A_max."""
-    lo, hi = 1e-3, A_max
+def _peak(xi, eps, kappa, B, A_max, start=1e-3):
+    """The amplitude where the sheets that leave `start` meet (the resonance peak: the first
+    A above start without a solution), capped at A_max.  A soft spring (eps < 0) can have a
+    second, detached piece beyond the Duffing hilltop; it is not part of these sheets."""
     ok = lambda A: np.isfinite(duffing.frequencies(A, xi, eps, kappa, B)[1])
-    if ok(hi):
-        return hi
-    for _ in range(80):
+    grid = np.linspace(start, A_max, 801)
+    good = ok(grid)
+    if good.all():
+        return A_max
+    k = int(np.argmin(good))                   # the first amplitude without a solution
+    if k == 0:
+        return start
+    lo, hi = grid[k - 1], grid[k]
+    for _ in range(60):
         mid = 0.5 * (lo + hi)
         lo, hi = (mid, hi) if ok(mid) else (lo, mid)
     return lo
@@ -36,8 +43,10 @@ def _sheets(cfg, eps):
     for k, sheet in enumerate(SHEETS):
         S, A = np.full((len(xis), len(t)), np.nan), np.full((len(xis), len(t)), np.nan)
         for i, xi in enumerate(xis):
-            top = _peak(xi, eps, kappa, B, A_max)
-            edge = duffing.amplitudes(1e-9 if sheet == "lower" else s_max, xi, eps, kappa, B)
+            edge = duffing.amplitudes(s_max, xi, eps, kappa, B)
+            top = _peak(xi, eps, kappa, B, A_max, edge[0] if len(edge) else 1e-3)
+            if sheet == "lower":
+                edge = duffing.amplitudes(1e-9, xi, eps, kappa, B)
             start = edge[0] if len(edge) else 1e-3
             if start >= top:
                 continue
@@ -62,7 +71,8 @@ def _curve(A, xi, eps, cfg, form):
     """The response curve at one xi as a polyline (s, A, stable) through both sheets, NaN
     where there is no solution (the line breaks there); A gets the peak amplitude added."""
     if form == "derived":
-        A = np.union1d(A, [_peak(xi, eps, cfg["kappa"], cfg["B"], cfg["A_max"])])
+        edge = duffing.amplitudes(cfg["s_max"], xi, eps, cfg["kappa"], cfg["B"])
+        A = np.union1d(A, [_peak(xi, eps, cfg["kappa"], cfg["B"], cfg["A_max"], edge[0])])
     lo, hi = duffing.frequencies(A, xi, eps, cfg["kappa"], cfg["B"], form)
     s = np.concatenate([lo, hi[::-1]])
     a = np.concatenate([A, A[::-1]])
