@@ -121,7 +121,7 @@ figures:
       small: [0.35, 0.75]   # middle (between two saddle levels), large (beyond the highest
       middle: [0.4]         # level, in units of highest level - well bottom)
       large: [0.3, 0.8]
-    theta_points: 721
+    theta_points: 481
     surface_points: 61
   fig12:               # free vibration for three initial conditions; caption of Fig. 12
     alpha: 1.0         # not given in the paper: its prototype (Sec. 6), region IV

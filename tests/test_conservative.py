@@ -219,6 +219,12 @@ def test_log_growth_of_the_period_near_a_separatrix(par, th0_of_delta, passes):
     assert c_lib == pytest.approx(c, rel=1e-9)
 
 
+@pytest.mark.parametrize("bad", [float("nan"), float("inf"), "0.5", None])
+def test_bad_initial_condition_raises(bad):
+    with pytest.raises(ValueError, match="finite real number"):
+        dipteran.period(dipteran.Params(1.0, 1.5), bad)
+
+
 def test_orbit_kinds_cover_each_energy_band():
     """Region IV with PEN(0) < PEN(pi): in-well below PEN(0), cross-well between, rotation above."""
     p = dipteran.Params(1.0, 1.5)

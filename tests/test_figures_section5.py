@@ -206,3 +206,18 @@ def test_ext_elliptic_error_table(built):
     assert duff.period_ratio == pytest.approx(lin, rel=0.02)
     for form in ("soft_duffing", "pendulum"):     # both matched to K(0): ratio -> 1
         assert tab[(tab.form == form) & (tab.s == s0)].period_ratio.iloc[0] == pytest.approx(1, rel=0.06)
+
+
+@pytest.mark.parametrize("key, value, message", [
+    (("fig12", "printed"), ["36"], "printed"),
+    (("fig14", "closest"), 0.5, "closest"),
+    (("ext_elliptic_error", "points", 0, "forms"), ["cubic"], "forms"),
+])
+def test_config_fragments_reject_bad_values(key, value, message):
+    cfg = config.load("config/config.yaml", "config/schema.yaml")
+    node = cfg["figures"]
+    for k in key[:-1]:
+        node = node[k]
+    node[key[-1]] = value
+    with pytest.raises(config.ConfigError, match=message):
+        config.validate(cfg, "config/schema.yaml")

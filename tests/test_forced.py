@@ -102,6 +102,29 @@ def test_period_doubling_has_a_multiplier_minus_one_and_a_2T_orbit(escape_branch
     assert not one.stable
 
 
+def test_a_3T_subharmonic_orbit_and_its_branch():
+    """The single well (alpha = 2.5, beta = 1) driven near three times its natural frequency:
+    a stable 1/3 subharmonic, periodic after 3T (checked by solve_ivp) but not after T; the
+    continued 3T branch keeps Liouville's product and ends at a fold (multiplier +1)."""
+    p = D.Params(2.5, 1.0, 0.0, 1.0, xi=0.02, M0=0.6, Omega=3.0)
+    orb = D.periodic_orbit(p, [-0.63, -0.015], period_multiple=3)
+    T = 2 * np.pi / p.Omega
+    sol = solve_ivp(_rhs_scipy(p), (0, 3 * T), orb.y0, method="DOP853", rtol=1e-12, atol=1e-13,
+                    t_eval=[T, 3 * T])
+    assert np.max(np.abs(sol.y[:, -1] - orb.y0)) < 1e-9
+    assert np.max(np.abs(sol.y[:, 0] - orb.y0)) > 0.1
+    assert orb.stable
+    br = D.continue_orbits(p, "Omega", (2.9, 3.1), orb, period_multiple=3)
+    assert br.period_multiple == 3 and len(br.values) > 10
+    for i in range(0, len(br.values), 7):
+        q = br.params_at(i)
+        t = np.linspace(0, 3 * T * p.Omega / q.Omega, 3 * 1024 + 1)
+        th = D.simulate(q, br.y0[i], t[-1], t_eval=t, rtol=1e-12, atol=1e-13).theta[:-1]
+        integral = np.mean(evaluate("damping_coefficient", th, q)) * t[-1] / q.kappa
+        assert np.prod(br.multipliers[i]).real == pytest.approx(np.exp(-integral), rel=1e-8)
+    assert br.folds and all(np.min(np.abs(f.multipliers - 1)) < 1e-7 for f in br.folds)
+
+
 def test_M0_continuation_folds_where_the_Omega_continuation_folds(branch):
     """At Omega0 fixed at a fold frequency of the M0 = 0.015 branch, continuing in M0 gives a
     fold at M0 = 0.015."""

@@ -45,7 +45,7 @@ def test_fold_jumps_lie_within_one_step_of_a_continuation_fold(results):
             n_fold += 1
             assert min(abs(f - j.jump.Omega_before) for f in folds) <= step * (1 + 1e-9)
             lo, hi = sorted((j.jump.Omega_before, j.jump.Omega_after))
-            assert lo <= j.at <= hi
+            assert lo - step <= j.at <= hi + step
             # up sweeps jump at the fold where the lower branch ends, down sweeps at the upper
             b = next(b for b in r.branches if any(f.value == j.at for f in b.folds))
             fold = next(f for f in b.folds if f.value == j.at)
@@ -179,3 +179,19 @@ def test_settle_detects_a_2T_response_and_not_a_decaying_transient():
     assert m == 1
     orb = D.periodic_orbit(q, y)
     assert np.max(np.abs(orb.y0 - y)) < 1e-7
+
+
+@pytest.mark.slow
+def test_a_coarse_sweep_may_jump_one_step_before_the_fold():
+    """Step 0.01: the down sweep leaves the upper branch at 0.88 -> 0.87 although the orbit
+    exists down to the fold at 0.8683 (the state from 0.88 is outside its basin at 0.87);
+    the jump is still within one step of the fold and classified as a fold."""
+    from dipteran.forced_response import forced_response
+    p = D.Params(1.0, 1.5, 0.0, 1.0, xi=0.02, M0=0.015)
+    r = forced_response(p, "theta3", (0.6, 1.2), step=0.01)
+    down = [j for j in r.jumps if j.direction == "down"]
+    assert len(down) == 1 and down[0].kind == "fold"
+    j = down[0]
+    assert j.jump.Omega_after > j.at > j.jump.Omega_after - 0.01
+    upper = D.periodic_orbit(p.replace(Omega=j.jump.Omega_after), r.sweeps[1].y0[j.jump.index - 1])
+    assert upper.stable and upper.fundamental > 0.4    # the upper orbit exists and is stable

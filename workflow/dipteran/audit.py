@@ -11,6 +11,7 @@ where sympy cannot decide, at random parameter points in high precision.  A verd
 """
 from __future__ import annotations
 
+import dataclasses
 import random
 from dataclasses import dataclass
 from functools import lru_cache
@@ -269,6 +270,7 @@ def run(settings: Settings = Settings()) -> list[Row]:
     _section2(A, dv, th)
     _section3_4(A, dv)
     _section5(A, dv)
+    _numeric_evidence(A)
     missing = [p.name for e in printed.EQUATIONS.values() for p in e.parts if p.name not in A.rows]
     if missing:
         raise AssertionError(f"audit rows missing for printed parts {missing}")
@@ -492,6 +494,35 @@ def _section5(A: Audit, dv):
               "63", "64"):
         for p in printed.EQUATIONS[e].parts:
             A.add(p.name, "pending", None, PENDING_CHAOS)
+
+
+#: verdicts the lead sets differently from the evidence module, with the reason
+OVERRIDES = {
+    "52.theta": ("disagrees", "the time scale is missing: the homoclinic orbit of (50) is "
+                 "sqrt(2) theta_3 sech(theta_3 T/sqrt(kappa)); the printed form holds only for "
+                 "theta_3^2 = kappa, i.e. theta_3 = 1 at the paper's kappa = 1, which no "
+                 "parameter point of the paper has (theta_3 = 0.7227 for alpha = 1, beta = 1.5)"),
+    "52.omega": ("disagrees", "as 52.theta"),
+}
+
+
+def _numeric_evidence(A: Audit):
+    """Rows of Sections 5.1-5.3 from the numerics (free_audit, forced_audit): where the
+    symbolic pass above already gave a verdict, the two must agree."""
+    from . import forced_audit, free_audit
+    for ev in free_audit.audit_evidence() + forced_audit.audit_evidence():
+        verdict, note = ev.verdict, ev.note
+        if ev.equation in OVERRIDES:
+            verdict, why = OVERRIDES[ev.equation]
+            note = _join(f"evidence module said {ev.verdict}; set to {verdict}: {why}", note)
+        old = A.rows.get(ev.equation)
+        if old is not None and old.verdict not in ("pending", verdict):
+            raise AssertionError(f"{ev.equation}: symbolic audit says {old.verdict}, "
+                                 f"numeric evidence says {verdict}")
+        symbolic = old.note if old is not None and old.verdict != "pending" else ""
+        A.add(ev.equation, verdict, None, _join(symbolic, note),
+              ev.counterexample or (old.counterexample if old else ""))
+        A.rows[ev.equation] = dataclasses.replace(A.rows[ev.equation], derived=ev.derived)
 
 
 def _pen_below(p) -> bool:

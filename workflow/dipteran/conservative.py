@@ -25,7 +25,7 @@ from functools import lru_cache
 import mpmath
 import numpy as np
 
-from .numeric import evaluate_mp, mpmath_fn, numpy_fn
+from .numeric import evaluate_mp, mpmath_fn
 from .params import Params
 from .statics import equilibria
 
@@ -33,8 +33,6 @@ from .statics import equilibria
 DPS = 30
 #: precision (digits) the quadrature aims at (the integrand is still evaluated at DPS)
 QUAD_DPS = 16
-#: the orbit kinds
-KINDS = ("in-well", "cross-well", "rotation")
 #: |H - PEN(theta_s)| <= this * max(1, |H|): on the separatrix (the resolution of double-
 #: precision inputs theta0, omega0: closer levels cannot be told apart from the separatrix)
 SEPARATRIX_TOL = 1e-15
@@ -234,6 +232,10 @@ def orbit(p: Params, theta0: float, omega0: float = 0.0) -> FreeOrbit:
     (H within SEPARATRIX_TOL of the level of a saddle that the orbit reaches: the period is
     infinite) and at a degenerate center.  At a center (omega0 = 0) the period is the
     small-amplitude limit 2 pi sqrt(kappa/K)."""
+    for name, value in (("theta0", theta0), ("omega0", omega0)):
+        if isinstance(value, bool) or not isinstance(value, (int, float, np.floating, np.integer)) \
+                or not np.isfinite(value):
+            raise ValueError(f"orbit: {name} = {value!r}: must be a finite real number")
     with mpmath.workdps(DPS):
         pen = _Potential(p)
         th0, w0 = mpmath.mpf(theta0), mpmath.mpf(omega0)

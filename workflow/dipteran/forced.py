@@ -75,7 +75,7 @@ def summarize(p: Params, y0, nu: int = 1) -> OrbitSummary:
     """Sample the orbit from y0 over nu forcing periods and measure it."""
     T = nu * 2 * np.pi / p.Omega
     n = SAMPLES * nu
-    t = T * np.arange(n + 1) / n
+    t = np.linspace(0.0, T, n + 1)            # ends exactly at T
     th = simulate(p, y0, T, t_eval=t, rtol=RTOL, atol=ATOL).theta[:-1]
     F = np.fft.rfft(th) / n
     return OrbitSummary(0.5 * float(th.max() - th.min()), float(2 * abs(F[nu])), float(F[0].real),

@@ -20,7 +20,7 @@ from .conservative import period
 from .free_audit import Evidence
 from .numeric import evaluate
 from .params import Params
-from .symbols import A_p, B, K, M0, Omega, Omega_n, epsilon, kappa, phi, s, xi
+from .symbols import A_p, K, M0, Omega, Omega_n, epsilon, kappa, phi, s, xi
 
 #: the test point of the relations (weakly nonlinear, one amplitude): normalized form
 POINT = dict(kappa=1.0, xi=0.1, epsilon=0.05, B=0.5, s=1.3)

@@ -8,7 +8,7 @@ explained by the continuation (the theory side of Fig. 24; Section 5.2).
   4. brute-force up and down sweeps (sweep).
 
 Each sweep jump is classified from the continuation: 'fold' (a fold of a shooting branch lies
-within the jump's step), 'escape after period doubling' (the orbit the sweep followed lost
+within one sweep step of the jump's step), 'escape after period doubling' (the orbit the sweep followed lost
 stability at a period doubling before the jump, and after the jump the sweep is in the other
 well or moves across the saddle), or 'unexplained'.
 """
@@ -105,12 +105,15 @@ def classify(sw: sweep.Sweep, branches, step: float, saddle: float, center: floa
     out = []
     for j in sw.jumps:
         lo, hi = sorted((j.Omega_before, j.Omega_after))
-        in_step = [f for f in folds if lo - 1e-12 <= f.value <= hi + 1e-12]
-        if in_step:
-            f = in_step[0]
+        near = [f for f in folds if lo - step - 1e-12 <= f.value <= hi + step + 1e-12]
+        if near:
+            f = min(near, key=lambda f: abs(f.value - 0.5 * (lo + hi)))
+            where = ("lies in the step" if lo - 1e-12 <= f.value <= hi + 1e-12 else
+                     "lies one step beyond (an early jump: the last state is outside the "
+                     "basin of the orbit, which shrinks towards the fold)")
             out.append(ClassifiedJump(sw.direction, j, "fold", f.value,
-                                      f"fold of the 1T branch at Omega0 = {f.value:.5f} lies "
-                                      f"in the step {j.Omega_before:.4f} -> {j.Omega_after:.4f}"))
+                                      f"fold of the 1T branch at Omega0 = {f.value:.5f} {where} "
+                                      f"{j.Omega_before:.4f} -> {j.Omega_after:.4f}"))
             continue
         i = j.index
         across = np.sign(sw.mean[i] - saddle) != side or \

@@ -166,14 +166,10 @@ SINGLE = Params(2.5, 1.0)             # region II: center 0, saddle pi
 @lru_cache(maxsize=1)
 def audit_evidence() -> tuple[Evidence, ...]:
     """Every row, in paper order."""
-    rows: list[Evidence] = []
-    rows += _periods()
-    rows += _elliptic_forms()
-    rows += _energy_bands()
-    rows += _duffing()
-    rows += _pendulum()
-    rows += _soft_duffing()
-    return tuple(rows)
+    rows = (_periods() + _elliptic_forms() + _energy_bands() + _duffing() + _pendulum()
+            + _soft_duffing())
+    order = [pt.name for eq in printed.EQUATIONS.values() for pt in eq.parts]
+    return tuple(sorted(rows, key=lambda r: order.index(r.equation)))
 
 
 def _periods() -> list[Evidence]:
@@ -297,14 +293,13 @@ def _elliptic_forms() -> list[Evidence]:
     duff = elliptic.double_well_duffing(p)
     H1 = float(evaluate("PEN1", 0.0, p))
     E_b = duff.a**2 / (4 * duff.b)
-    cases = {"34": 0.0, "35": 0.5}      # (0, omega0) on the cross-well band; rest at 0.5 in-well
-    w0 = 0.6
+    th_dn, w_cn = 0.5, 0.6       # at rest at 0.5 (in-well); (0, 0.6) across the wells of (50)
     f34 = elliptic.printed_solution("34", p, 0.9, 0.1)
     s34 = float(evaluate("hamiltonian", 0.9, p, omega_values=0.1)) / H1
-    f35 = elliptic.printed_solution("35", p, cases["35"])
-    s35 = float(evaluate("potential", cases["35"], p)) / H1
-    sol_cn = duff.solution(0.0, w0)
-    sol_dn = duff.solution(cases["35"], 0.0)
+    f35 = elliptic.printed_solution("35", p, th_dn)
+    s35 = float(evaluate("potential", th_dn, p)) / H1
+    sol_cn = duff.solution(0.0, w_cn)
+    sol_dn = duff.solution(th_dn, 0.0)
     rows += [
         Evidence("34.theta", "disagrees",
                  "double-well Duffing (50): across the wells (E > 0) theta = A cn(lambda T + u0, "
@@ -316,10 +311,10 @@ def _elliptic_forms() -> list[Evidence]:
                  "theta_0 cn(T, k) solves theta'' = (2k^2 - 1) theta - 2 k^2 theta^3/theta_0^2: a "
                  "cubic with unit time scale; (50) only for the modulus and time scale derived"),
         Evidence("34.k", "disagrees",
-                 "m = (1 + (E_b/E)^(1/2))/2 in (1/2, 1), E the energy above the saddle level 0 "
-                 "and E_b = theta_3^4/4 the barrier",
+                 "m = (1 + (E_b/E)^(1/2))/2 in (1/2, 1), E > E_b the energy above the well "
+                 "bottom and E_b = theta_3^4/4 the barrier height of (50)",
                  f"printed k = H/H_1 in (0, 1) selects the in-well band, where cn is not the "
-                 f"solution; (0, {w0}) for (50): exact m = {_f(sol_cn.m)}, lambda = "
+                 f"solution; (0, {w_cn}) for (50): exact m = {_f(sol_cn.m)}, lambda = "
                  f"{_f(sol_cn.lam)}", ""),
         Evidence("35.theta", "disagrees",
                  "double-well Duffing (50): in one well (E < 0) theta = A dn(lambda T + u0, m), "
@@ -332,7 +327,8 @@ def _elliptic_forms() -> list[Evidence]:
                  "theta_0 dn(T, k) solves theta'' = (2 - k^2) theta - 2 theta^3/theta_0^2 "
                  "(unit time scale, theta_0 the outer turning point)"),
         Evidence("35.k", "disagrees",
-                 "m = 2 r/(1 + r), r = sqrt(1 - |E|/E_b) (in-well energy E < 0 of (50))",
+                 "m = 2 r/(1 + r), r = (E/E_b)^(1/2), E < E_b the energy above the well bottom "
+                 "of (50)",
                  f"printed k = H_1/H in (0, 1) needs H > H_1, the cross-well band, where dn is "
                  f"not the solution; alpha=1, beta=1.5, theta_0 = 0.5: printed k = {_f(f35.k)}, "
                  f"exact m = {_f(sol_dn.m)} (E_b = {_f(E_b)})", "the inverse of (33), (34)'s k")]

@@ -19,7 +19,7 @@ from ..free_audit import ode_period
 from ..params import Params
 from ..statics import equilibria, potential
 
-SECTION = "Section 5: free vibration"
+SECTION = "Section 5.1: free vibration"
 #: form name -> (label, builder of the solution from (p, theta0)), the printed ones dashed
 APPROXIMATIONS = {"duffing": ("double-well Duffing (50), exact", elliptic.double_well_duffing),
                   "soft_duffing": ("soft Duffing (60), exact", elliptic.soft_duffing),

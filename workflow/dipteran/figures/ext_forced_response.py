@@ -8,6 +8,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 from .. import plotting
+from . import branches
 from ..forced_response import forced_response
 from ..integrate import simulate
 from ..params import Params
@@ -22,30 +23,14 @@ def _params(case) -> Params:
                   M0=case["M0"], Omega=case["Omega"]["min"])
 
 
-def _runs(x, y, flag):
-    """Pieces of a curve with constant flag, each joined to the next."""
-    cuts = np.nonzero(np.diff(flag.astype(int)))[0] + 1
-    edges = np.concatenate([[0], cuts, [len(x)]])
-    for a, b in zip(edges[:-1], edges[1:]):
-        yield x[a:min(b + 1, len(x))], y[a:min(b + 1, len(x))], bool(flag[a])
-
-
-def _draw_stability(ax, x, y, stable, color, lw, label):
-    first = True
-    for xs, ys, good in _runs(np.asarray(x), np.asarray(y), np.asarray(stable)):
-        ax.plot(xs, ys, color=color, lw=lw if good else 0.8 * lw, ls="-" if good else ":",
-                label=label if first else None)
-        first = False
-
-
 def _amplitude_panel(ax, r, case, frames, letter, zoom=None):
     name = case["name"]
     ok = np.isfinite(r.hb1_Omega)
-    _draw_stability(ax, r.hb1_Omega[ok], r.hb1_amplitude[ok], r.hb1_stable[ok], "0.55", 1.0,
+    branches.draw(ax, r.hb1_Omega[ok], r.hb1_amplitude[ok], r.hb1_stable[ok], "0.55", 1.0,
                     "1-HB of the Duffing fit")
     for b in r.branches:
         nu = b.period_multiple
-        _draw_stability(ax, b.values, b.fundamental, b.stable, COLORS[nu], 1.6,
+        branches.draw(ax, b.values, b.fundamental, b.stable, COLORS[nu], 1.6,
                         f"shooting, {nu}T" if b is r.branches[0] or nu == 2 else None)
     for k, h in enumerate(r.hb):
         every = max(1, len(h.Omega) // 45)
@@ -190,9 +175,12 @@ def run(cfg: dict, out: dict):
             _amplitude_panel(ax, r, case, frames, la)
             p = r.p
             ax.set_title(rf"{case['name']}: $\alpha={p.alpha:g}$, $\beta={p.beta:g}$, "
-                         rf"$\gamma={p.gamma:g}$, $\kappa={p.kappa:g}$, $\xi={p.xi:g}$, "
-                         rf"$M_0={p.M0:g}$; well {case['well']}")
-            ax.legend(loc="upper right", fontsize=6)
+                         rf"$\xi={p.xi:g}$, $M_0={p.M0:g}$; well $\{case['well'][:-1]}_"
+                         rf"{case['well'][-1]}$")
+            b0 = r.branches[0]
+            peak = b0.values[np.argmax(b0.fundamental)]
+            mid = 0.5 * (case["Omega"]["min"] + case["Omega"]["max"])
+            ax.legend(loc="upper left" if peak > mid else "upper right", fontsize=6)
             frames += _frames(r, case, la)
             _multiplier_panel(axes[row, 1], r, lb)
             if any(j.kind == "escape after period doubling" for j in r.jumps):

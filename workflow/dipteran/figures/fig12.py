@@ -16,7 +16,7 @@ def _label(ic):
     return rf"$(\theta_0,\omega_0)=({ic[0]:g},{ic[1]:g})$"
 
 
-SECTION = "Section 5: free vibration"
+SECTION = "Section 5.1: free vibration"
 
 
 def run(cfg: dict, out: dict):

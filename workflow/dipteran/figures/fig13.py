@@ -7,7 +7,7 @@ from .. import plotting
 from ..numeric import evaluate_grid
 from . import parts
 
-SECTION = "Section 5: free vibration"
+SECTION = "Section 5.1: free vibration"
 #: (panel, equilibrium, stiffness expression, printed stiffness part or None)
 PANELS = (("a", r"$S_1$: $\theta_1 = 0$", "K1", None),
           ("b", r"$S_2$: $\theta_2 = \pi$", "K2", None),

@@ -9,7 +9,7 @@ from ..free_audit import printed_recipe
 from ..params import Params
 from ..regions import region
 
-SECTION = "Section 5: free vibration"
+SECTION = "Section 5.1: free vibration"
 #: line style by branch (the paper: AF1/AF3 solid, AF4 dashed, AF2/AF5 dotted; dashed is kept
 #: for the printed overlay here, so the cross-well branch is dash-dotted)
 STYLE = {"in-well": "-", "cross-well": "-.", "rotation": ":"}

@@ -8,6 +8,7 @@ import numpy as np
 from matplotlib.colors import Normalize
 
 from .. import duffing, plotting
+from . import branches
 
 SECTION = "Section 5.2: forced response"
 SHEETS = ("lower", "upper")          # s_-(A) left of the backbone, s_+(A) right of it
@@ -81,14 +82,6 @@ def _curve(A, xi, eps, cfg, form):
     return s, a, np.asarray(st, bool) | ~np.isfinite(s)
 
 
-def _split_runs(x, y, flag):
-    """Consecutive runs of equal flag, each extended by one point so the pieces join."""
-    cuts = np.nonzero(np.diff(flag.astype(int)))[0] + 1
-    bounds = np.concatenate([[0], cuts, [len(x)]])
-    for a, b in zip(bounds[:-1], bounds[1:]):
-        yield x[a:min(b + 1, len(x))], y[a:min(b + 1, len(x))], bool(flag[a])
-
-
 def run(cfg: dict, out: dict):
     kappa, B, s_max, A_max = cfg["kappa"], cfg["B"], cfg["s_max"], cfg["A_max"]
     eps_list = cfg["epsilons"]
@@ -148,10 +141,7 @@ def run(cfg: dict, out: dict):
             ax = fig.add_subplot(2, len(eps_list), j + 1 + len(eps_list))
             for xi, color in zip(cfg["slices_xi"], ("tab:red", "tab:orange", "tab:purple")):
                 s, a, st = _curve(A_line, xi, eps, cfg, "derived")
-                for k, (xs, ys, good) in enumerate(_split_runs(s, a, st)):
-                    ax.plot(xs, ys, color=color, lw=1.3 if good else 0.9,
-                            ls="-" if good else ":",
-                            label=rf"$\xi={xi:g}$ derived" if k == 0 else None)
+                branches.draw(ax, s, a, st, color, 1.3, rf"$\xi={xi:g}$ derived")
                 ok = np.isfinite(s)
                 frames.append(plotting.tidy(lb, f"derived:xi={xi:g}", s[ok], a[ok],
                                             st[ok].astype(float)))
@@ -175,5 +165,6 @@ def run(cfg: dict, out: dict):
                 ax.legend(loc="upper right", ncol=1, fontsize=6)
             plotting.panel_letter(ax, lb)
         fig.tight_layout()
+        fig.subplots_adjust(right=0.975)       # room for the last 3D panel's z label
         plotting.save_figure(fig, out["png"], out["svg"])
     return plotting.save_table(frames, out["csv"])

@@ -10,7 +10,7 @@ from ..params import Params
 from ..symbols import T, omega, theta
 from .approximation import draw, printed_level, printed_orbit
 
-SECTION = "Section 5: chaos (approximations)"
+SECTION = "Section 5.3: chaos (approximations)"
 
 
 def run(cfg: dict, out: dict):
