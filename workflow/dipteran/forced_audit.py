@@ -20,6 +20,7 @@ from .conservative import period
 from .free_audit import Evidence
 from .numeric import evaluate
 from .params import Params
+from .statics import equilibria
 from .symbols import A_p, K, M0, Omega, Omega_n, epsilon, kappa, phi, s, xi
 
 #: the test point of the relations (weakly nonlinear, one amplitude): normalized form
@@ -78,6 +79,12 @@ def audit_evidence() -> tuple[Evidence, ...]:
     assert len(A_der) == 1
     A_der = A_der[0]
     point = f"kappa={k_:g}, xi={x_:g}, epsilon={e_:g}, B={b_:g}, s={s_:g}"
+    # (60)'s K for the single well SINGLE (K(0) > 0 there): K_60 = -K(0)/pi^2 < 0
+    K0 = next(e.stiffness for e in equilibria(SINGLE) if e.label == "theta1")
+    K_60 = -K0 / np.pi**2
+    sign_ce = (f"single well alpha=2.5, beta=1: (60) has K = -K(0)/pi^2 = {_g(K_60)}; printed "
+               f"Omega_n^2 = K pi^2 = {_g(K_60 * np.pi**2)} < 0 (no real frequency), derived "
+               f"-K pi^2 = {_g(-K_60 * np.pi**2)} = K(0), Omega_n = {_g(np.sqrt(K0))}")
     bal = duffing.galerkin_balance()
     # (46) in the literal reading (damping 2 xi theta'), divided by Omega_n^2
     lit = {duffing.c_damp: 2 * xi, duffing.e_damp: 0, Omega: s * Omega_n}
@@ -130,7 +137,7 @@ def audit_evidence() -> tuple[Evidence, ...]:
                  f"(tests/test_forced_response.py)"),
         Evidence("44.omega0", "agrees_up_to", "Omega_n = pi sqrt(-K) with (60)'s K < 0; the "
                  "linear natural frequency of (44) is Omega_n/sqrt(kappa)",
-                 "",
+                 sign_ce,
                  "the same as 46.Omega_n (pi sqrt(K) = Omega_n for K := -K_(60) > 0); the name "
                  "omega_0 is Table 1's dimensional driving frequency, and kappa = 1 is needed "
                  "for it to be the natural frequency of (44)"),
@@ -165,7 +172,7 @@ def audit_evidence() -> tuple[Evidence, ...]:
                  "theta', the right side should be M0/Omega_n^2"),
         Evidence("46.Omega_n", "agrees_up_to", "Omega_n^2 = -K pi^2 for (60) (K < 0); for "
                  "the full model Omega_n^2 = K(theta_c), the stiffness at the well's center",
-                 "", "the sign convention of K: with (60)'s K < 0 the printed K pi^2 is "
+                 sign_ce, "the sign convention of K: with (60)'s K < 0 the printed K pi^2 is "
                  "negative; it holds for K := -K_(60)"),
         Evidence("46.s", "definition", "s = Omega0/Omega_n", "", "resonance at kappa s^2 = 1"),
         Evidence("47", "disagrees", "((1 - kappa s^2 + 3/4 epsilon A_p^2)^2 + (2 xi s)^2) A_p^2 "
