@@ -2,43 +2,17 @@
 folder, and the numbers in its table are checked against oracles typed here from the geometry
 (D = squared spring length, M = dPEN/dtheta and K = dM/dtheta by hand)."""
 import numpy as np
-import pandas as pd
 import pytest
 from scipy.optimize import brentq
 
-from dipteran import config, figures
+from oracles import K, M, build, rows
 
 FIGS = ["fig03", "fig06", "fig07", "fig08", "fig09", "fig10", "fig11", "ext_region_map"]
 
 
-def Dsq(th, al, be):
-    return (al - be) ** 2 + 4 * al * be * np.sin(th / 2) ** 2
-
-
-def M(th, al, be, ga):
-    return np.sin(th) * (al * be * (1 - 1 / np.sqrt(Dsq(th, al, be))) + ga)
-
-
-@np.errstate(divide="ignore", invalid="ignore")     # the cusp alpha = beta at theta = 0
-def K(th, al, be, ga):
-    d = Dsq(th, al, be)
-    return np.cos(th) * (al * be * (1 - 1 / np.sqrt(d)) + ga) + (al * be * np.sin(th)) ** 2 / d ** 1.5
-
-
 @pytest.fixture(scope="module")
 def built(tmp_path_factory):
-    cfg = config.load("config/config.yaml", "config/schema.yaml")["figures"]
-    out = {}
-    for name in FIGS:
-        paths = {k: tmp_path_factory.mktemp(name) / f"{name}.{k}" for k in ("png", "svg", "csv")}
-        figures.run(name, cfg[name], paths)
-        assert all(paths[k].stat().st_size > 0 for k in paths)
-        out[name] = (cfg[name], pd.read_csv(paths["csv"]))
-    return out
-
-
-def rows(table, panel, prefix):
-    return table[(table.panel == panel) & table.series.str.startswith(prefix)]
+    return build(FIGS, tmp_path_factory)
 
 
 @pytest.mark.slow

@@ -6,54 +6,20 @@ periods by event-located integration (scipy)."""
 import math
 
 import numpy as np
-import pandas as pd
 import pytest
 from scipy.integrate import solve_ivp
 from scipy.optimize import brentq
 
-from dipteran import config, figures
+from oracles import K, M, PEN, build, rows, theta3
+from dipteran import config
 from dipteran.figures.ext_elliptic_error import table
 
 FIGS = ["fig05", "fig12", "fig13", "fig14", "fig16", "fig18", "fig20", "ext_elliptic_error"]
 
 
-def Dsq(th, al, be):
-    return (al - be) ** 2 + 4 * al * be * np.sin(th / 2) ** 2
-
-
-def PEN(th, al, be, ga):
-    return (np.sqrt(Dsq(th, al, be)) - 1) ** 2 / 2 + ga * (1 - np.cos(th))
-
-
-def M(th, al, be, ga):
-    return np.sin(th) * (al * be * (1 - 1 / np.sqrt(Dsq(th, al, be))) + ga)
-
-
-@np.errstate(divide="ignore", invalid="ignore")
-def K(th, al, be, ga):
-    d = Dsq(th, al, be)
-    return np.cos(th) * (al * be * (1 - 1 / np.sqrt(d)) + ga) + (al * be * np.sin(th)) ** 2 / d ** 1.5
-
-
-def theta3(al, be, ga=0.0):
-    ab = al * be
-    return math.acos((al**2 + be**2 - (ab / (ab + ga)) ** 2) / (2 * ab))
-
-
 @pytest.fixture(scope="module")
 def built(tmp_path_factory):
-    cfg = config.load("config/config.yaml", "config/schema.yaml")["figures"]
-    out = {}
-    for name in FIGS:
-        paths = {k: tmp_path_factory.mktemp(name) / f"{name}.{k}" for k in ("png", "svg", "csv")}
-        figures.run(name, cfg[name], paths)
-        assert all(paths[k].stat().st_size > 0 for k in paths)
-        out[name] = (cfg[name], pd.read_csv(paths["csv"]))
-    return out
-
-
-def rows(t, panel, prefix):
-    return t[(t.panel == panel) & t.series.str.startswith(prefix)]
+    return build(FIGS, tmp_path_factory)
 
 
 def curve_energy(r, V, kappa):
