@@ -16,13 +16,6 @@ def built(tmp_path_factory):
 
 
 @pytest.mark.slow
-def test_tables_are_tidy(built):
-    for name, (_, t) in built.items():
-        assert list(t.columns) == ["panel", "series", "x", "y", "z"], name
-        assert len(t) > 100, name
-
-
-@pytest.mark.slow
 def test_fig03_pen1_pen2(built):
     cfg, t = built["fig03"]
     for letter, beta in zip("cd", cfg["curve_betas"]):

@@ -28,13 +28,6 @@ def curve_energy(r, V, kappa):
 
 
 @pytest.mark.slow
-def test_tables_are_tidy(built):
-    for name, (_, t) in built.items():
-        assert list(t.columns) == ["panel", "series", "x", "y", "z"], name
-        assert len(t) > 100, name
-
-
-@pytest.mark.slow
 def test_fig05_orbits_are_level_sets_and_separatrices_pass_the_saddles(built):
     cfg, t = built["fig05"]
     be, ga, ka = cfg["beta"], cfg["gamma"], cfg["kappa"]

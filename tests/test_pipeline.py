@@ -14,6 +14,7 @@ import pandas as pd
 import pytest
 from PIL import Image
 
+from dipteran.config import load
 from dipteran.diffing import compare_trees, load_tolerances
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -70,6 +71,18 @@ def test_two_clean_rebuilds_are_byte_identical(rebuilds):
     assert _files(a) == _files(b)
     different = [f for f in _files(a) if not filecmp.cmp(a / f, b / f, shallow=False)]
     assert not different, f"not byte-identical between two rebuilds: {different}"
+
+
+def test_every_committed_figure_table_is_tidy():
+    """The figure contract: results/data/NAME.csv holds the plotted numbers as (panel, series,
+    x, y, z), one per configured figure, none of them empty."""
+    config = load(ROOT / "config" / "config.yaml", ROOT / "config" / "schema.yaml")
+    tables = sorted(p.stem for p in (ROOT / "results" / "data").glob("*.csv"))
+    assert tables == sorted(config["figures"])
+    for name in tables:
+        table = pd.read_csv(ROOT / "results" / "data" / f"{name}.csv")
+        assert list(table.columns) == ["panel", "series", "x", "y", "z"], name
+        assert len(table) > 100, name
 
 
 def test_altered_committed_results_fail_the_comparison(tmp_path):
