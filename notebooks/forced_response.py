@@ -48,8 +48,10 @@ import pandas as pd
 from IPython.display import display
 
 import dipteran as D
-from dipteran import duffing, forced_audit, harmonic_balance
-from dipteran.forced_response import forced_response
+from dipteran.forced import duffing
+from dipteran.audit import forced as forced_audit
+from dipteran.forced import harmonic_balance
+from dipteran.forced.routes import forced_response
 
 # %% [markdown]
 # ## Fig. 15 slices and the forced response, from the committed tables

@@ -22,7 +22,7 @@
 #
 # It first re-plots Figs. 5 and 14 from the tables the pipeline wrote (`results/data/*.csv`).
 # Then it explores the parameter point of the next cell through the library: `dipteran.period`,
-# `dipteran.conservative`, `dipteran.elliptic` and `dipteran.free_audit`. **Every number comes
+# `dipteran.free.conservative`, `dipteran.free.elliptic` and `dipteran.audit.free`. **Every number comes
 # from the library**, and the notebook only calls it and plots.
 #
 # Change the parameters in the next cell and re-run.
@@ -48,7 +48,10 @@ import pandas as pd
 from IPython.display import display
 
 import dipteran as D
-from dipteran import conservative, elliptic, free_audit
+from dipteran.free import conservative
+from dipteran.free import elliptic
+from dipteran.audit import free as free_audit
+from dipteran.free.printed_recipe import printed_recipe
 
 TICKS = (np.linspace(-np.pi, np.pi, 5), [r"$-\pi$", r"$-\pi/2$", "0", r"$\pi/2$", r"$\pi$"])
 STYLE = {"small": "--", "middle": "-.", "separatrix": "-.", "large": "-"}
@@ -154,7 +157,7 @@ plt.show()
 #
 # The full model is integrated (`conservative.trajectory`, which uses `dipteran.simulate`).
 # The approximation that fits the point's structure gives its exact Jacobi-elliptic solution
-# from the same start (`dipteran.elliptic`): the double-well Duffing (50) in region IV, the
+# from the same start (`dipteran.free.elliptic`): the double-well Duffing (50) in region IV, the
 # soft Duffing (60) for a single well at 0. The printed forms (33)–(35) are evaluated as printed.
 
 # %%
@@ -191,7 +194,7 @@ plt.show()
 # %%
 try:
     E = orbits[0].energy
-    recipe = free_audit.printed_recipe(p, E)
+    recipe = printed_recipe(p, E)
     print(f"H = {E:.6g}: printed T_fin - T_ini = {recipe['T']:.10g}, exact period "
           f"{orbits[0].period:.10g}, ratio {orbits[0].period / recipe['T']:.6g}")
 except ValueError as err:
@@ -200,7 +203,7 @@ except ValueError as err:
 # %% [markdown]
 # ## The audit of Eqs. (32)–(43), (50)–(52), (55)–(57) and (60)–(62)
 #
-# The verdicts with their evidence, from `dipteran.free_audit` (the pipeline's audit table,
+# The verdicts with their evidence, from `dipteran.audit.free` (the pipeline's audit table,
 # `results/tables/equation_audit.csv`, carries the same rows once the audit uses them).
 
 # %%

@@ -196,13 +196,13 @@ print(f"K(0) = {r.K1:.6g}, K(pi) = {r.K2:.6g}")
 # %% [markdown]
 # ## Pitchforks located and classified
 #
-# `dipteran.bifurcation.pitchforks` finds where the moment and the stiffness vanish together on a
+# `dipteran.bifurcation.sets.pitchforks` finds where the moment and the stiffness vanish together on a
 # line through parameter space (here: $\alpha$ at $\beta$ = `beta_diagram`) and classifies each
 # from the cubic Taylor coefficient $C$ of $M_s$: $C > 0$ is supercritical (the new pair are
 # centers). The diagram marks them on the equilibria of `D.equilibria`.
 
 # %%
-from dipteran.bifurcation import bifurcation_sets, pitchforks
+from dipteran.bifurcation.sets import bifurcation_sets, pitchforks
 
 fig, axes = plt.subplots(1, len(gamma_sweep), figsize=(5 * len(gamma_sweep), 3.8),
                          sharey=True, squeeze=False)
@@ -228,11 +228,11 @@ plt.show()
 # ## Bifurcation sets and regions in the $\alpha$–$\beta$ plane
 #
 # B1 ($K(0) = 0$) and B2 ($K(\pi) = 0$), derived (the printed B2 of Eq. 24 has $-\gamma$),
-# over the region map `dipteran.regions.region_map`; the star is the parameter point above
+# over the region map `dipteran.bifurcation.regions.region_map`; the star is the parameter point above
 # (when its $\gamma$ is one of `gamma_plane`).
 
 # %%
-from dipteran.regions import region_map
+from dipteran.bifurcation.regions import region_map
 
 COLORS = {"I": "#cfe3f3", "II": "#f6dcc0", "III": "#e4d4ee", "IV": "#d3ecd0", "B1": "k", "B2": "k"}
 A, B = np.meshgrid(plane, plane)
@@ -255,12 +255,12 @@ plt.show()
 # %% [markdown]
 # ## Linear stability: the equilibria on the $p$–$q$ plane
 #
-# `dipteran.stability.linearize` evaluates the derived Jacobian of the damped system (10) at each
+# `dipteran.bifurcation.stability.linearize` evaluates the derived Jacobian of the damped system (10) at each
 # equilibrium ($p = \mathrm{tr}\,J$, $q = \det J = K/\kappa$; Eqs. 25–27 print it without
 # $\kappa$). With damping, $p$ stays 0 at $\theta = 0, \pi$.
 
 # %%
-from dipteran.stability import linearize
+from dipteran.bifurcation.stability import linearize
 
 lin = linearize(D.Params(alpha, beta, gamma, kappa=kappa, xi=xi))
 display(pd.DataFrame([dict(label=l.equilibrium.label, theta=l.equilibrium.theta, p=l.trace,

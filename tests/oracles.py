@@ -6,7 +6,9 @@ import math
 import numpy as np
 import pandas as pd
 
-from dipteran import config, figures
+from dipteran import figures
+
+from dipteran.pipeline import config
 
 
 def Dsq(th, al, be):

@@ -1,7 +1,7 @@
 # Shared helpers: configuration validated before any job runs, figure registry, paths.
 from importlib import import_module
 
-from dipteran.config import ConfigError, validate as _validate_config
+from dipteran.pipeline.config import ConfigError, validate as _validate_config
 
 # a --configfile is layered over config/config.yaml: the merged result is what is validated
 _SOURCES = ", ".join(str(f) for f in getattr(workflow, "configfiles", [])) or "config"

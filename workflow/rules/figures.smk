@@ -1,5 +1,7 @@
 # One rule per figure (paper figures figNN and extensions ext_*), generated from FIGURES:
-# each calls dipteran.figures.NAME.run with its config block figures.NAME.
+# each calls dipteran.figures.NAME.run with its config block figures.NAME. A block may name
+# files made by other rules under `inputs:` (name -> path, e.g. a gathered sweep); they become
+# named inputs of the figure rule, and run() reads them from cfg["inputs"].
 
 for _fig in FIGURES:
 
@@ -9,6 +11,7 @@ for _fig in FIGURES:
         input:
             LIB,
             caption=f"workflow/report/{_fig}.rst",
+            **config["figures"][_fig].get("inputs", {}),
         output:
             png=report(f"{RESULTS}/figures/{_fig}.png", caption=f"../report/{_fig}.rst",
                        category=FIGURES[_fig], labels={"figure": _fig}),

@@ -25,7 +25,8 @@ import scipy
 from scipy.integrate import solve_ivp
 
 import dipteran as D
-from dipteran import kernels, numeric
+from dipteran.integrate import kernels
+from dipteran.core import numeric
 
 P = D.Params(alpha=1.0, beta=1.5, gamma=0.0, kappa=1.0, xi=0.05, M0=0.3, Omega=1.2)
 PERIOD = 2 * np.pi / P.Omega

@@ -1,12 +1,12 @@
-"""Rule derivations: write the derivation document (library: dipteran.derivations)."""
+"""Rule derivations: write the derivation document (library: dipteran.pipeline.derivations)."""
 import sys
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).parent))
 from _log import to_log  # noqa: E402
 
-from dipteran.derivations import document  # noqa: E402
-from dipteran.plotting import write_text  # noqa: E402
+from dipteran.pipeline.derivations import document  # noqa: E402
+from dipteran.pipeline.plotting import write_text  # noqa: E402
 
 log = to_log(snakemake)  # noqa: F821
 text = document()

@@ -1,4 +1,4 @@
-"""Rule report: gather figures, captions and the audit (library: dipteran.report)."""
+"""Rule report: gather figures, captions and the audit (library: dipteran.pipeline.report)."""
 import sys
 from pathlib import Path
 

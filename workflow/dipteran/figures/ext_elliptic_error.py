@@ -3,7 +3,7 @@ point and normalised energy s = (H - H_min)/(H_s - H_min) (H_s the lowest separa
 the full model starts at rest at its outer turning point; its period comes from quadrature
 (dipteran.period) and from event-located integration, its motion theta(T) from integration.
 From the same start: the exact elliptic solutions of the approximations (50), (55), (60)
-(dipteran.elliptic) and the printed forms (33)-(35) as printed.  Errors: the period ratio
+(dipteran.free.elliptic) and the printed forms (33)-(35) as printed.  Errors: the period ratio
 T_form/T_full and max |theta_form - theta_full| over one period of the full model, divided by
 its amplitude.  `table` turns the figure's tidy CSV into results/tables/elliptic_vs_full.csv."""
 from __future__ import annotations
@@ -13,11 +13,13 @@ import numpy as np
 import pandas as pd
 from scipy.optimize import brentq
 
-from .. import elliptic, plotting
-from ..conservative import orbit, separatrix_energies, trajectory
-from ..free_audit import ode_period
-from ..params import Params
-from ..statics import equilibria, potential
+from dipteran.free import elliptic
+
+from dipteran.pipeline import plotting
+from dipteran.free.conservative import orbit, separatrix_energies, trajectory
+from dipteran.free.printed_recipe import ode_period
+from dipteran.core.params import Params
+from dipteran.statics.landscape import equilibria, potential
 
 SECTION = "Section 5.1: free vibration"
 #: form name -> (label, builder of the solution from (p, theta0)), the printed ones dashed

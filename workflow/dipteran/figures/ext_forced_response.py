@@ -1,17 +1,17 @@
 """ext_forced_response: the forced response of the full model (10) in one well by four routes
 (1-HB of the Duffing fit, H-HB, shooting continuation with Floquet stability, up/down sweeps),
-each sweep jump explained by the continuation (dipteran.forced_response).  The theory curves
+each sweep jump explained by the continuation (dipteran.forced.routes).  The theory curves
 of Fig. 24."""
 from __future__ import annotations
 
 import matplotlib.pyplot as plt
 import numpy as np
 
-from .. import plotting
-from . import branches
-from ..forced_response import forced_response
-from ..integrate import simulate
-from ..params import Params
+from dipteran.pipeline import plotting
+from dipteran.figures.layout import branches
+from dipteran.forced.routes import forced_response
+from dipteran.integrate.simulate import simulate
+from dipteran.core.params import Params
 
 SECTION = "Section 5.2: forced response"
 COLORS = {1: "C0", 2: "C2"}

@@ -1,12 +1,12 @@
-"""Extension: the regions I-IV of `dipteran.regions` over the alpha-beta plane for several
+"""Extension: the regions I-IV of `dipteran.bifurcation.regions` over the alpha-beta plane for several
 gamma, with the bifurcation sets B1, B2 (Eq. 24, derived) that bound them."""
 import matplotlib.pyplot as plt
 import numpy as np
 
-from .. import plotting
-from ..bifurcation import bifurcation_sets
-from ..regions import region_map
-from . import parts
+from dipteran.pipeline import plotting
+from dipteran.bifurcation.sets import bifurcation_sets
+from dipteran.bifurcation.regions import region_map
+from dipteran.figures.layout import parts
 
 SECTION = "Section 4: bifurcation"
 SET_STYLE = {"B1": dict(color="k", linewidth=1.4), "B2": dict(color="C0", linewidth=1.4)}

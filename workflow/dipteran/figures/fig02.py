@@ -1,6 +1,6 @@
 """Fig. 2: the potential energy PEN(theta) of Eq. (12), derived, over theta and alpha."""
-from ..statics import potential
-from .surface_curves import draw
+from dipteran.statics.landscape import potential
+from dipteran.figures.layout.surface_curves import draw
 
 SECTION = "Section 3: statics"
 

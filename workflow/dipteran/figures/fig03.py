@@ -2,9 +2,9 @@
 import matplotlib.pyplot as plt
 import numpy as np
 
-from .. import plotting
-from ..numeric import evaluate_grid
-from . import parts
+from dipteran.pipeline import plotting
+from dipteran.core.numeric import evaluate_grid
+from dipteran.figures.layout import parts
 
 SECTION = "Section 3: statics"
 QUANTITIES = (("PEN1", r"$PEN_1 = PEN(0)$"), ("PEN2", r"$PEN_2 = PEN(\pm\pi)$"))

@@ -1,6 +1,6 @@
 """Fig. 4: the restoring moment M_s(theta) of Eq. (13b), derived, over theta and alpha."""
-from ..statics import moment
-from .surface_curves import draw
+from dipteran.statics.landscape import moment
+from dipteran.figures.layout.surface_curves import draw
 
 SECTION = "Section 3: statics"
 

@@ -3,12 +3,12 @@ free system (11) for several alpha; the separatrices are the levels of the saddl
 import matplotlib.pyplot as plt
 import numpy as np
 
-from .. import plotting
-from ..conservative import separatrix_energies
-from ..params import Params
-from ..statics import equilibria, potential
-from . import parts
-from .phase import STYLES, draw_levels, draw_surface, mark_equilibria
+from dipteran.pipeline import plotting
+from dipteran.free.conservative import separatrix_energies
+from dipteran.core.params import Params
+from dipteran.statics.landscape import equilibria, potential
+from dipteran.figures.layout import parts
+from dipteran.figures.layout.phase import STYLES, draw_levels, draw_surface, mark_equilibria
 
 SECTION = "Section 3: statics"
 

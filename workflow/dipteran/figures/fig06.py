@@ -4,12 +4,12 @@ pitchfork located and classified by `bifurcation.pitchforks`."""
 import matplotlib.pyplot as plt
 import numpy as np
 
-from .. import plotting
-from ..bifurcation import pitchforks
-from ..numeric import evaluate_grid
-from ..params import Params
-from ..statics import equilibria
-from . import parts
+from dipteran.pipeline import plotting
+from dipteran.bifurcation.sets import pitchforks
+from dipteran.core.numeric import evaluate_grid
+from dipteran.core.params import Params
+from dipteran.statics.landscape import equilibria
+from dipteran.figures.layout import parts
 
 SECTION = "Section 4: bifurcation"
 

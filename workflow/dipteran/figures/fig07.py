@@ -2,10 +2,10 @@
 import matplotlib.pyplot as plt
 import numpy as np
 
-from .. import plotting
-from ..params import Params
-from ..statics import equilibria, stiffness
-from . import parts
+from dipteran.pipeline import plotting
+from dipteran.core.params import Params
+from dipteran.statics.landscape import equilibria, stiffness
+from dipteran.figures.layout import parts
 
 SECTION = "Section 4: bifurcation"
 

@@ -4,10 +4,10 @@ a few gamma, each traced by `bifurcation.zero_stiffness_curves`."""
 import matplotlib.pyplot as plt
 import numpy as np
 
-from .. import plotting
-from ..bifurcation import pitchforks, zero_stiffness_curves
-from ..params import Params
-from . import parts
+from dipteran.pipeline import plotting
+from dipteran.bifurcation.sets import pitchforks, zero_stiffness_curves
+from dipteran.core.params import Params
+from dipteran.figures.layout import parts
 
 SECTION = "Section 4: bifurcation"
 

@@ -3,9 +3,9 @@ K_3), derived, over (alpha, beta); the printed K_3 of Eq. (22) dashed."""
 import matplotlib.pyplot as plt
 import numpy as np
 
-from .. import plotting
-from ..numeric import evaluate_grid
-from . import parts
+from dipteran.pipeline import plotting
+from dipteran.core.numeric import evaluate_grid
+from dipteran.figures.layout import parts
 
 SECTION = "Section 4: bifurcation"
 #: (name, label, printed part or None): the printed K_2 of Eq. (21) agrees, K_3 of (22) not

@@ -1,14 +1,14 @@
 """Fig. 10: the bifurcation sets B1 = {K(0) = 0} and B2 = {K(pi) = 0} of Eq. (24), derived,
 as surfaces gamma(alpha, beta) and as curves in the alpha-beta plane with the regions I-IV of
-`dipteran.regions`; the printed B2 (with -gamma) dashed."""
+`dipteran.bifurcation.regions`; the printed B2 (with -gamma) dashed."""
 import matplotlib.pyplot as plt
 import numpy as np
 
-from .. import plotting
-from ..bifurcation import bifurcation_sets, zero_set
-from ..numeric import evaluate_grid
-from ..regions import region_map
-from . import parts
+from dipteran.pipeline import plotting
+from dipteran.bifurcation.sets import bifurcation_sets, zero_set
+from dipteran.core.numeric import evaluate_grid
+from dipteran.bifurcation.regions import region_map
+from dipteran.figures.layout import parts
 
 SECTION = "Section 4: bifurcation"
 SET_STYLE = {"B1": dict(color="k", linewidth=1.6), "B2": dict(color="C0", linewidth=1.6)}

@@ -4,11 +4,11 @@ Jacobian, kappa kept), and phase portraits of the system (10) near four of them.
 import matplotlib.pyplot as plt
 import numpy as np
 
-from .. import plotting
-from ..numeric import evaluate_grid
-from ..params import Params
-from ..stability import linearize
-from . import parts
+from dipteran.pipeline import plotting
+from dipteran.core.numeric import evaluate_grid
+from dipteran.core.params import Params
+from dipteran.bifurcation.stability import linearize
+from dipteran.figures.layout import parts
 
 SECTION = "Section 4: bifurcation"
 MARKERS = "osD^vP"

@@ -3,13 +3,13 @@ the printed elliptic forms (34), (35) beside its angle history (dashed, as print
 import matplotlib.pyplot as plt
 import numpy as np
 
-from .. import plotting
-from ..conservative import orbit, separatrix_energies, trajectory
-from ..elliptic import printed_solution
-from ..params import Params
-from ..statics import potential
-from . import parts
-from .phase import level_curve
+from dipteran.pipeline import plotting
+from dipteran.free.conservative import orbit, separatrix_energies, trajectory
+from dipteran.free.elliptic import printed_solution
+from dipteran.core.params import Params
+from dipteran.statics.landscape import potential
+from dipteran.figures.layout import parts
+from dipteran.figures.layout.phase import level_curve
 
 
 def _label(ic):

@@ -3,9 +3,9 @@ equilibrium where it is a center, against alpha; the printed K_3 of Eq. (22) das
 import matplotlib.pyplot as plt
 import numpy as np
 
-from .. import plotting
-from ..numeric import evaluate_grid
-from . import parts
+from dipteran.pipeline import plotting
+from dipteran.core.numeric import evaluate_grid
+from dipteran.figures.layout import parts
 
 SECTION = "Section 5.1: free vibration"
 #: (panel, equilibrium, stiffness expression, printed stiffness part or None)

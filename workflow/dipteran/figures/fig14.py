@@ -3,11 +3,11 @@ cross-well, rotation) from the exact period; the printed recipe (37)-(41) dashed
 import matplotlib.pyplot as plt
 import numpy as np
 
-from .. import plotting
-from ..conservative import backbones, separatrix_energies
-from ..free_audit import printed_recipe
-from ..params import Params
-from ..regions import region
+from dipteran.pipeline import plotting
+from dipteran.free.conservative import backbones, separatrix_energies
+from dipteran.free.printed_recipe import printed_recipe
+from dipteran.core.params import Params
+from dipteran.bifurcation.regions import region
 
 SECTION = "Section 5.1: free vibration"
 #: line style by branch (the paper: AF1/AF3 solid, AF4 dashed, AF2/AF5 dotted; dashed is kept
@@ -19,7 +19,7 @@ NAMES = {"theta1": "0", "theta2": r"$\pi$", "theta3": r"$\pm\theta_3$", "theta4"
 
 
 def _structure(p: Params) -> str:
-    """'IV: centers +-theta_3, saddles 0, pi' from dipteran.regions / equilibria."""
+    """'IV: centers +-theta_3, saddles 0, pi' from dipteran.bifurcation.regions / equilibria."""
     r = region(p)
     names = lambda labels: ", ".join(NAMES[x] for x in labels if NAMES[x])
     return f"{r.label}: center {names(r.centers)}, saddle {names(r.saddles)}"

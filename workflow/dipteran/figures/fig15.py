@@ -1,5 +1,5 @@
 """Fig. 15: amplitude-frequency surfaces A_p(s, xi) of the Duffing approximation (44) for four
-epsilon, from the derived one-harmonic balance (dipteran.duffing), with the relation (47) and
+epsilon, from the derived one-harmonic balance (dipteran.forced.duffing), with the relation (47) and
 the backbone as printed; the multivalued (jump) region and each sheet's stability marked."""
 from __future__ import annotations
 
@@ -7,8 +7,10 @@ import matplotlib.pyplot as plt
 import numpy as np
 from matplotlib.colors import Normalize
 
-from .. import duffing, plotting
-from . import branches
+from dipteran.forced import duffing
+
+from dipteran.pipeline import plotting
+from dipteran.figures.layout import branches
 
 SECTION = "Section 5.2: forced response"
 SHEETS = ("lower", "upper")          # s_-(A) left of the backbone, s_+(A) right of it

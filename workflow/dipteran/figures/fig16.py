@@ -4,11 +4,11 @@ printed homoclinic orbit (52) dashed."""
 import numpy as np
 import sympy as sp
 
-from .. import printed
-from ..elliptic import double_well_duffing
-from ..params import Params
-from ..symbols import T, theta_3
-from .approximation import draw, printed_level, printed_orbit
+from dipteran.core import printed
+from dipteran.free.elliptic import double_well_duffing
+from dipteran.core.params import Params
+from dipteran.core.symbols import T, theta_3
+from dipteran.figures.layout.approximation import draw, printed_level, printed_orbit
 
 SECTION = "Section 5.3: chaos (approximations)"
 

@@ -4,11 +4,11 @@ K_1 (1 - cos)) and its phase portrait; the printed separatrix of (56) = orbit (5
 import numpy as np
 import sympy as sp
 
-from .. import printed
-from ..elliptic import pendulum
-from ..params import Params
-from ..symbols import T
-from .approximation import draw, printed_orbit
+from dipteran.core import printed
+from dipteran.free.elliptic import pendulum
+from dipteran.core.params import Params
+from dipteran.core.symbols import T
+from dipteran.figures.layout.approximation import draw, printed_orbit
 
 SECTION = "Section 5.3: chaos (approximations)"
 

@@ -4,11 +4,11 @@ pi^2)^2/4) and its phase portrait; the printed separatrix of (61) and orbit (62)
 import numpy as np
 import sympy as sp
 
-from .. import printed
-from ..elliptic import soft_duffing
-from ..params import Params
-from ..symbols import T, omega, theta
-from .approximation import draw, printed_level, printed_orbit
+from dipteran.core import printed
+from dipteran.free.elliptic import soft_duffing
+from dipteran.core.params import Params
+from dipteran.core.symbols import T, omega, theta
+from dipteran.figures.layout.approximation import draw, printed_level, printed_orbit
 
 SECTION = "Section 5.3: chaos (approximations)"
 

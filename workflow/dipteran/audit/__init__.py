@@ -1,0 +1,1 @@
+"""The audit: every printed equation against the derivation, verdicts from evidence."""

@@ -1,0 +1,1 @@
+"""Sections 4.3-4.4: bifurcation sets, the regions I-IV, stability of the equilibria."""

@@ -1,0 +1,1 @@
+"""Section 6: bench data. Formats, validation, processing, identification, the virtual prototype."""

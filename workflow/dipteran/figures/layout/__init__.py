@@ -1,0 +1,1 @@
+"""Shared layout helpers of the figure modules (panels, phase portraits, surfaces, branches)."""

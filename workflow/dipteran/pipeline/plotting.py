@@ -1,0 +1,55 @@
+"""Shared figure style, panel letters, tidy data tables and deterministic saving."""
+from __future__ import annotations
+
+from contextlib import contextmanager
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+import pandas as pd  # noqa: E402
+
+from dipteran.pipeline.io import atomic_write, write_text  # noqa: E402,F401  (re-exported)
+
+RC_FILE = Path(__file__).with_name("matplotlibrc")
+TIDY_COLUMNS = ["panel", "series", "x", "y", "z"]
+#: line styles of the paper's figures, and of the "as printed" overlays
+PRINTED_STYLE = dict(linestyle="--", linewidth=1.0)
+
+
+@contextmanager
+def style():
+    """The project's matplotlib style, applied for the duration of one figure."""
+    with matplotlib.rc_context(fname=str(RC_FILE)):
+        yield
+
+
+def panel_letter(ax, letter: str):
+    """Put '(a)' in the upper-left corner of a panel (2D or 3D axes)."""
+    if hasattr(ax, "text2D"):
+        ax.text2D(0.0, 1.0, f"({letter})", transform=ax.transAxes, fontweight="bold", va="top")
+    else:
+        ax.text(-0.12, 1.04, f"({letter})", transform=ax.transAxes, fontweight="bold", va="bottom")
+
+
+def save_figure(fig, png: Path, svg: Path):
+    """Save PNG and SVG with deterministic bytes (no timestamps, fixed SVG hash salt)."""
+    atomic_write(png, lambda f: fig.savefig(f, format="png", metadata={"Software": None}))
+    atomic_write(svg, lambda f: fig.savefig(f, format="svg", metadata={"Date": None, "Creator": None}))
+    plt.close(fig)
+
+
+def tidy(panel: str, series: str, x, y, z=None) -> pd.DataFrame:
+    """One series of plotted numbers in the tidy layout (panel, series, x, y, z)."""
+    x, y = np.ravel(x), np.ravel(y)
+    z = np.full(x.shape, np.nan) if z is None else np.ravel(z)
+    return pd.DataFrame({"panel": panel, "series": series, "x": x, "y": y, "z": z})
+
+
+def save_table(frames, path: Path):
+    """Concatenate tidy frames and write them as CSV with round-trip float precision."""
+    table = pd.concat(list(frames), ignore_index=True)
+    atomic_write(path, lambda f: table.to_csv(f, index=False, float_format="%.17g"))
+    return table
