@@ -1,0 +1,111 @@
+"""dipteran.pipeline.figure_checks: each check passes a clean figure and fails on a figure broken
+on purpose in exactly that way (the oracle is the construction of the broken figure)."""
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+import pytest  # noqa: E402
+
+from dipteran.pipeline.figure_checks import INTENDED, check  # noqa: E402
+
+
+def kinds(fig):
+    out = sorted({p.kind for p in check(fig)})
+    plt.close(fig)
+    return out
+
+
+def clean_figure():
+    fig, (a, b) = plt.subplots(1, 2, figsize=(8, 3), layout="constrained")
+    x = np.linspace(0, 1, 200)
+    a.plot(x, x**2, label="x^2")
+    a.legend(loc="upper left")            # the curve is low in the upper-left corner
+    b.plot(x, np.sin(6 * x))
+    a.set_xlabel("x")
+    b.set_xlabel("x")
+    return fig
+
+
+def test_a_clean_figure_has_no_problem():
+    fig = clean_figure()
+    problems = check(fig)
+    plt.close(fig)
+    assert problems == []
+
+
+def test_a_legend_over_the_curve_is_found():
+    fig, ax = plt.subplots(layout="constrained")
+    x = np.linspace(0, 1, 200)
+    ax.plot(x, np.full_like(x, 0.98), label="a long legend label over the data")
+    ax.plot(x, np.zeros_like(x))
+    ax.set_ylim(0, 1)
+    ax.legend(loc="upper center")
+    assert kinds(fig) == ["legend-over-data"]
+
+
+def test_overlapping_texts_are_found():
+    fig, ax = plt.subplots(layout="constrained")
+    ax.plot([0, 1], [0, 1])
+    ax.text(0.5, 0.5, "first annotation")
+    ax.text(0.52, 0.5, "second annotation")
+    assert kinds(fig) == ["text-overlap"]
+
+
+def test_text_outside_the_canvas_is_found():
+    fig, ax = plt.subplots()
+    ax.plot([0, 1], [0, 1])
+    ax.text(1.4, 0.5, "off the page", transform=ax.transAxes)
+    assert "outside-canvas" in kinds(fig)
+
+
+def test_an_empty_axes_is_found():
+    fig, (a, b) = plt.subplots(1, 2, layout="constrained")
+    a.plot([0, 1], [0, 1])
+    b.set_title("nothing here")
+    assert kinds(fig) == ["empty-axes"]
+
+
+def test_a_hidden_spacer_axes_is_not_empty():
+    fig, (a, b) = plt.subplots(1, 2, layout="constrained")
+    a.plot([0, 1], [0, 1])
+    b.axis("off")
+    assert kinds(fig) == []
+
+
+def test_a_curve_drawn_across_a_gap_is_found():
+    fig, ax = plt.subplots(layout="constrained")
+    x = np.r_[np.linspace(0, 0.3, 100), np.linspace(0.7, 1.0, 100)]   # undefined in between
+    ax.plot(x, np.r_[np.zeros(100), np.ones(100)])
+    assert kinds(fig) == ["line-jump"]
+
+
+def test_a_gap_broken_by_nan_is_fine():
+    fig, ax = plt.subplots(layout="constrained")
+    x = np.r_[np.linspace(0, 0.3, 100), np.nan, np.linspace(0.7, 1.0, 100)]
+    ax.plot(x, np.r_[np.zeros(100), np.nan, np.ones(100)])
+    assert kinds(fig) == []
+
+
+def test_an_intended_jump_is_exempt():
+    fig, ax = plt.subplots(layout="constrained")
+    x = np.r_[np.linspace(0, 0.3, 100), np.linspace(0.7, 1.0, 100)]
+    line, = ax.plot(x, np.r_[np.zeros(100), np.ones(100)])
+    line.set_gid(INTENDED)
+    assert kinds(fig) == []
+
+
+@pytest.mark.parametrize("points", [2, 5])
+def test_a_sparse_reference_line_is_not_a_jump(points):
+    fig, ax = plt.subplots(layout="constrained")
+    ax.plot(np.linspace(0, 1, points), np.linspace(0, 1, points))
+    assert kinds(fig) == []
+
+
+def test_a_legend_on_a_filled_background_field_is_fine():
+    fig, ax = plt.subplots(layout="constrained")
+    x, y = np.meshgrid(np.linspace(0, 1, 30), np.linspace(0, 1, 30))
+    ax.contourf(x, y, x + y)
+    ax.plot([0.9, 0.95], [0.1, 0.12], label="a point far from the legend")
+    ax.legend(loc="upper left")
+    assert kinds(fig) == []
