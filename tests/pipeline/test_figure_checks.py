@@ -52,6 +52,15 @@ def test_overlapping_texts_are_found():
     assert kinds(fig) == ["text-overlap"]
 
 
+def test_a_legend_box_over_a_text_is_found():
+    fig, ax = plt.subplots(layout="constrained")
+    ax.plot([0, 1], [0, 0], label="a curve low in the axes")
+    ax.set_ylim(0, 1)
+    ax.legend(loc="upper right")
+    ax.text(0.98, 0.97, "a note under the legend", transform=ax.transAxes, ha="right", va="top")
+    assert kinds(fig) == ["text-overlap"]
+
+
 def test_text_outside_the_canvas_is_found():
     fig, ax = plt.subplots()
     ax.plot([0, 1], [0, 1])

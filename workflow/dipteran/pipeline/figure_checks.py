@@ -1,7 +1,7 @@
 """Layout checks a referee would make at a glance, computed from a drawn matplotlib figure's
-artists (not its pixels): a legend box over plotted data, text over text, anything outside the
-canvas, an empty axes, and a line segment that jumps across a gap (a curve drawn through a
-region where its quantity is undefined).
+artists (not its pixels): a legend box over plotted data, text over text (or under a legend
+box), anything outside the canvas, an empty axes, and a line segment that jumps across a gap
+(a curve drawn through a region where its quantity is undefined).
 
 `check(fig)` draws the figure once with the Agg renderer and returns a list of `Problem`s
 (empty when the figure is clean). An artist whose gid is `INTENDED` is exempt from the checks
@@ -194,12 +194,26 @@ def _overlap(a: Bbox, b: Bbox) -> bool:
             min(a.y1, b.y1) - max(a.y0, b.y0) > PIXEL_SLACK)
 
 
+def _legends(fig):
+    legends = [ax.get_legend() for ax in _axes(fig)] + list(fig.legends)
+    return [leg for leg in legends if leg is not None and leg.get_visible()]
+
+
 def _text_overlaps(fig, renderer) -> list[Problem]:
+    """Text over text, and a legend box over a text that is not its own."""
     out = []
-    for (t1, b1), (t2, b2) in combinations(_texts(fig, renderer), 2):
+    texts = _texts(fig, renderer)
+    for (t1, b1), (t2, b2) in combinations(texts, 2):
         if _overlap(b1, b2):
             out.append(Problem("text-overlap", "figure",
                                f"{t1.get_text()!r} overlaps {t2.get_text()!r}"))
+    for leg in _legends(fig):
+        own = {id(t) for t in leg.get_texts() + [leg.get_title()]}
+        box = leg.get_window_extent(renderer)
+        for t, b in texts:
+            if id(t) not in own and _overlap(box, b):
+                out.append(Problem("text-overlap", "figure",
+                                   f"a legend box covers the text {t.get_text()!r}"))
     return out
 
 
