@@ -1,6 +1,6 @@
 """Fig. 16: the double-well Duffing approximation (50): Hamiltonian H_3 of Eq. (51) (a first
-integral only for kappa = 1, drawn as kappa omega^2/2 + ...) and its phase portrait, with the
-printed homoclinic orbit (52) dashed."""
+integral only for kappa = 1, drawn as kappa omega^2/2 + (theta^2 - theta_3^2)^2/4, zero at the
+well bottoms) and its phase portrait, with the printed homoclinic orbit (52) dashed."""
 import numpy as np
 import sympy as sp
 
@@ -34,4 +34,6 @@ def run(cfg: dict, out: dict):
     title = (rf"(50): $\kappa\ddot\theta = -\theta(\theta-\theta_3)(\theta-\theta_4)$, "
              rf"$\theta_{{3,4}} = \pm{th3:.4g}$ ($\alpha={p.alpha:g},\ \beta={p.beta:g}$), "
              rf"$\kappa={p.kappa:g}$")
-    return draw(cfg, out, duff, -duff.a**2 / (4 * duff.b), [-th3, th3], title, shown, window)
+    # H_3 of (51): kappa omega^2/2 + (theta^2 - theta_3^2)^2/4 = the cubic's energy + a^2/(4b)
+    return draw(cfg, out, duff, 0.0, [-th3, th3], title, shown, window,
+                offset=duff.a**2 / (4 * duff.b))

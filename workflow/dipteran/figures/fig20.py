@@ -1,6 +1,7 @@
 """Fig. 20: the single-well soft Duffing approximation (60) with K = -K(0)/pi^2: Hamiltonian H_5
 (Eq. (61) is a first integral only for K = -kappa; drawn as kappa omega^2/2 + K (theta^2 -
-pi^2)^2/4) and its phase portrait; the printed separatrix of (61) and orbit (62) dashed."""
+pi^2)^2/4, zero at the saddles) and its phase portrait; the printed separatrix of (61) and
+orbit (62) dashed."""
 import numpy as np
 import sympy as sp
 
@@ -32,4 +33,6 @@ def run(cfg: dict, out: dict):
     shown.append(("as printed, Eq. (62)", np.concatenate(th_all), np.concatenate(om_all)))
     title = (rf"(60): $\kappa\ddot\theta = -K\theta(\theta^2-\pi^2)$, $K = -K(0)/\pi^2 = {K:.4g}$ "
              rf"($\alpha={p.alpha:g},\ \beta={p.beta:g}$), $\kappa={p.kappa:g}$")
-    return draw(cfg, out, soft, 0.0, [0.0], title, shown, window)
+    # H_5 = kappa omega^2/2 + K (theta^2 - pi^2)^2/4 = the cubic's energy + a^2/(4b) = K pi^4/4
+    offset = soft.a**2 / (4 * soft.b)
+    return draw(cfg, out, soft, offset, [0.0], title, shown, window, offset=offset)

@@ -15,6 +15,9 @@ from dipteran.pipeline.io import atomic_write, write_text  # noqa: E402,F401  (r
 
 RC_FILE = Path(__file__).with_name("matplotlibrc")
 TIDY_COLUMNS = ["panel", "series", "x", "y", "z"]
+#: float format of every figure table: 10 significant digits (the plotted numbers; the
+#: computations keep full precision)
+FLOAT_FORMAT = "%.10g"
 #: line styles of the paper's figures, and of the "as printed" overlays
 PRINTED_STYLE = dict(linestyle="--", linewidth=1.0)
 
@@ -49,7 +52,7 @@ def tidy(panel: str, series: str, x, y, z=None) -> pd.DataFrame:
 
 
 def save_table(frames, path: Path):
-    """Concatenate tidy frames and write them as CSV with round-trip float precision."""
+    """Concatenate tidy frames and write them as CSV with FLOAT_FORMAT (10 significant digits)."""
     table = pd.concat(list(frames), ignore_index=True)
-    atomic_write(path, lambda f: table.to_csv(f, index=False, float_format="%.17g"))
+    atomic_write(path, lambda f: table.to_csv(f, index=False, float_format=FLOAT_FORMAT))
     return table

@@ -24,18 +24,20 @@ def levels(E_bottom: float, E_sep: float, fractions: dict) -> list:
 
 
 def draw(cfg: dict, out: dict, system, E_bottom: float, centers, title: str,
-         printed: list, window: float):
+         printed: list, window: float, offset: float = 0.0):
     """system: elliptic.Cubic or Pendulum (potential, kappa, saddles, separatrix_energy);
-    printed: [(label, theta array, omega array)] drawn dashed; window: |theta| range."""
+    printed: [(label, theta array, omega array)] drawn dashed; window: |theta| range;
+    offset: the constant added to system.potential so that the drawn H is the Hamiltonian the
+    caption states (E_bottom includes it)."""
     p = Params(cfg["alpha"], cfg["beta"], cfg["gamma"], cfg["kappa"])
-    V, kappa = system.potential, system.kappa
-    lev = levels(E_bottom, system.separatrix_energy, cfg["levels"])
+    V, kappa = (lambda th: system.potential(th) + offset), system.kappa
+    lev = levels(E_bottom, system.separatrix_energy + offset, cfg["levels"])
     theta = np.linspace(-window, window, cfg["theta_points"])
     extra = [s for s in system.saddles if abs(s) <= window]
     w_max = 1.1 * np.sqrt(2 * (max(H for _, H, _ in lev) - E_bottom) / kappa)
     frames = []
     with plotting.style():
-        fig = plt.figure(figsize=(9.5, 4.0))
+        fig = plt.figure(figsize=(9.5, 4.9))
         ax = fig.add_subplot(1, 2, 1, projection="3d")
         th_s = np.linspace(-window, window, cfg["surface_points"])
         om_s = np.linspace(-w_max, w_max, cfg["surface_points"])
@@ -54,7 +56,8 @@ def draw(cfg: dict, out: dict, system, E_bottom: float, centers, title: str,
         draw_levels(ax, V, kappa, lev_b, theta, extra, "b", frames)
         for H in separatrix_energies(p):       # the model it approximates
             th, om = level_curve(lambda x: potential(x, p), p.kappa, H, theta,
-                                 [e.theta for e in equilibria(p) if e.kind == "saddle"])
+                                 [e.theta for e in equilibria(p)
+                                  if e.kind == "saddle" and abs(e.theta) <= window])
             ax.plot(th, om, color="0.55", lw=0.8, ls=":")
             ax.plot(th, -om, color="0.55", lw=0.8, ls=":")
             frames.append(plotting.tidy("b", f"full model (11) separatrix:H={H:.10g}",
@@ -72,7 +75,7 @@ def draw(cfg: dict, out: dict, system, E_bottom: float, centers, title: str,
         ax.set(xlabel=r"$\theta$", ylabel=r"$\omega$", xlim=(-window, window),
                ylim=(-w_max, w_max), title=title)
         ax.title.set_fontsize(8)
-        ax.legend(loc="upper right", fontsize=5.5)
+        ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.16), ncol=3, fontsize=6)
         plotting.panel_letter(ax, "b")
         fig.tight_layout()
         plotting.save_figure(fig, out["png"], out["svg"])
