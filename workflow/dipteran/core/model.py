@@ -26,6 +26,7 @@ from functools import lru_cache
 
 import sympy as sp
 
+from dipteran.core.cache import cached
 from dipteran.core.symbols import (K, lam, M0, Omega, a, alpha, b, beta, c, d, g, gamma, k, kappa,
                       l, m, m0, omega, omega0, omega_n, omega_T, phi, t, T, theta,
                       theta_T, theta_TT, xi)
@@ -100,6 +101,7 @@ def _split(eom: sp.Expr):
 
 
 @lru_cache(maxsize=None)
+@cached("core/model.py", "core/symbols.py")    # once per tree, shared by jobs and tests
 def derived() -> dict[str, sp.Expr]:
     """Every derived expression, keyed by name (dimensionless)."""
     inert, damping_coeff, moment_eom, forcing = _split(_dimensionless_eom())
@@ -130,6 +132,13 @@ def derived() -> dict[str, sp.Expr]:
     if len(roots) != 1:
         raise AssertionError(f"expected one root for cos(theta_3), got {roots}")
     cos3 = sp.simplify(roots[0])
+    # that root is an equilibrium only where the spring length it implies is positive (the
+    # bracket was solved for sqrt(D) = L3) and cos(theta_3) is a cosine
+    L = sp.Symbol("L", positive=True)
+    lengths = sp.solve(bracket.subs(sp.sqrt(D), L), L)
+    if len(lengths) != 1:
+        raise AssertionError(f"expected one spring length at theta_3, got {lengths}")
+    theta3_exists = sp.And(lengths[0] > 0, cos3 > -1, cos3 < 1)
     # K at theta_3,4, simplified where theta_3 exists (alpha beta + gamma = P > 0)
     P = sp.Symbol("P", positive=True)
     k3 = stiffness.subs(sp.sin(theta) ** 2, 1 - sp.cos(theta) ** 2).subs(sp.cos(theta), cos3)
@@ -154,6 +163,8 @@ def derived() -> dict[str, sp.Expr]:
         "eigenvectors": [sp.simplify(vs[0] / vs[0][0]) for _, _, vs in eigen],  # (29), (31)
         "moment_bracket": bracket,              # M_s / sin(theta)
         "cos_theta3": cos3,                     # Eq. (17): theta_3,4 = +-acos(cos_theta3)
+        "spring_length_theta3": lengths[0],     # sqrt(D) at theta_3,4 (Eq. 17 derived)
+        "theta3_exists": theta3_exists,         # where theta_3,4 exist (Eq. 17 derived)
         "PEN1": sp.simplify(pen.subs(theta, 0)),        # Eq. (13a)
         "PEN2": sp.simplify(pen.subs(theta, sp.pi)),
         "K1": k0,                               # Eq. (21): K at theta = 0

@@ -38,7 +38,7 @@ e_damp = sp.Symbol("e", real=True)            # its quadratic part: (c + e theta
 eta = sp.Symbol("eta", real=True)             # e normalized: e = 2 eta Omega_n
 a1, a2 = sp.symbols("a_1 a_2", real=True)     # slow-flow coordinates x = a1 sin(tau) + a2 cos(tau)
 u = sp.Symbol("u", positive=True)             # s^2
-K1, K2, K3 = sp.symbols("K_1 K_2 K_3", real=True)   # Taylor coefficients of the moment at a well
+mu1, mu2, mu3 = sp.symbols("mu_1 mu_2 mu_3", real=True)  # Taylor coefficients M_s^(n)/n! at a well
 FORMS = ("derived", "printed47", "printed48")
 _ARGS = (A_p, s, xi, epsilon, kappa, eta)
 
@@ -54,15 +54,40 @@ def _average(f) -> sp.Expr:
     return sp.simplify(g.coeff(z, 0))
 
 
+x_, v_, a_, t_ = sp.symbols("x v a t", real=True)   # normalized angle, rate, acceleration, time
+
+
+def equation(x, v, acc, phase) -> sp.Expr:
+    """The Duffing equation (44) with damping (c + e x^2) x', as a residual (= 0): the one
+    place it is written (module docstring); phase = Omega0 T (+ phi)."""
+    return (kappa * acc + (c_damp + e_damp * x**2) * v + Omega_n**2 * (x + epsilon * x**3)
+            - M0 * sp.sin(phase))
+
+
+#: the normalized form: Omega_n = 1 (time in 1/Omega_n), c = 2 xi, e = 2 eta, M0 = B, Omega0 = s
+NORMALIZED = {Omega_n: 1, c_damp: 2 * xi, e_damp: 2 * eta, M0: B}
+
+
+@lru_cache(maxsize=None)
+def _normalized_acceleration():
+    acc = sp.solve(equation(x_, v_, a_, s * t_).subs(NORMALIZED), a_)[0]
+    return sp.lambdify((t_, x_, v_, kappa, xi, epsilon, B, s, eta), acc, "math")
+
+
+def normalized_rhs(kappa_, xi_, eps, B_, s_, eta_=0.0):
+    """f(t, (x, x')) of the normalized Duffing equation kappa x'' + 2 (xi + eta x^2) x' + x +
+    epsilon x^3 = B sin(s t), generated from `equation` (for scipy's solve_ivp)."""
+    acc = _normalized_acceleration()
+    return lambda t, y: (y[1], acc(t, y[0], y[1], kappa_, xi_, eps, B_, s_, eta_))
+
+
 @lru_cache(maxsize=None)
 def galerkin_balance() -> dict[str, sp.Expr]:
     """Eq. (46) derived: the residual of (44) (damping (c + e theta^2) theta') with theta =
     A_p sin(Omega0 T), projected on sin and cos (each '= 0').  The printed (44): c = 2 xi, e = 0."""
     theta_ = A_p * sp.sin(tau)
     d = lambda f: Omega * sp.diff(f, tau)            # d/dT = Omega0 d/dtau
-    res = (kappa * d(d(theta_)) + (c_damp + e_damp * theta_**2) * d(theta_)
-           + Omega_n**2 * (theta_ + epsilon * theta_**3)
-           - M0 * sp.sin(tau + phi))
+    res = equation(theta_, d(theta_), d(d(theta_)), tau + phi)
     return {"sin": sp.expand(2 * _average(res * sp.sin(tau))),
             "cos": sp.expand(2 * _average(res * sp.cos(tau)))}
 
@@ -249,6 +274,11 @@ def _backbone_fns():
     return (sp.lambdify(args, sols[0], "numpy"), sp.lambdify(args, bb_printed, "numpy"), sols[0])
 
 
+def backbone_expr() -> sp.Expr:
+    """The derived backbone s(A_p, epsilon, kappa) (sympy)."""
+    return _backbone_fns()[2]
+
+
 def backbone(A, eps, kappa_, form: str = "derived") -> np.ndarray:
     """Backbone s(A): 'derived' s = sqrt((1 + 3/4 eps A^2)/kappa) (NaN where that is < 0);
     'printed' s = 1 + 0.75 eps A^2 as printed after Eq. (49)."""
@@ -262,14 +292,21 @@ def backbone(A, eps, kappa_, form: str = "derived") -> np.ndarray:
 
 
 @lru_cache(maxsize=None)
-def _phase_fns():
-    """Eq. (49) derived: the forcing phase phi at which A_p sin(Omega0 T) is the response,
-    phi = atan2(M0 sin(phi), M0 cos(phi)) from the balance (normalized form); and as printed."""
+def phase_terms() -> tuple[sp.Expr, sp.Expr]:
+    """(M0 sin phi, M0 cos phi)/(A_p Omega_n^2) from the balance, normalized form (eta = 0):
+    phi = atan2 of the two (sympy)."""
     bal = galerkin_balance()
     num = (sp.solve(bal["cos"], sp.sin(phi))[0] * M0)
     den = (sp.solve(bal["sin"], sp.cos(phi))[0] * M0)
     sub = {Omega: s * Omega_n, c_damp: 2 * xi * Omega_n, e_damp: 0}
-    num, den = (sp.simplify(e.subs(sub) / (A_p * Omega_n**2)) for e in (num, den))
+    return tuple(sp.simplify(e.subs(sub) / (A_p * Omega_n**2)) for e in (num, den))
+
+
+@lru_cache(maxsize=None)
+def _phase_fns():
+    """Eq. (49) derived: the forcing phase phi at which A_p sin(Omega0 T) is the response,
+    phi = atan2(M0 sin(phi), M0 cos(phi)) from the balance (normalized form); and as printed."""
+    num, den = phase_terms()
     args = (A_p, s, xi, epsilon, kappa)
     return (sp.lambdify(args, num, "numpy"), sp.lambdify(args, den, "numpy"),
             sp.lambdify(args, printed.part("49").expr.rhs, "numpy"))
@@ -289,26 +326,28 @@ def phase(A, s_, xi_, eps, kappa_, form: str = "derived") -> np.ndarray:
 # -- the Duffing fit of a well of the full model ---------------------------------------------
 @lru_cache(maxsize=None)
 def effective_epsilon_expr() -> sp.Expr:
-    """epsilon of the Duffing fit of kappa u'' + K1 u + K2 u^2 + K3 u^3 = 0 (the moment's
-    Taylor series about a well's center): the Lindstedt-Poincare frequency to O(a^2),
-    omega^2 = (K1/kappa)(1 + 3/4 epsilon a^2), derived here; K2 = 0 gives epsilon = K3/K1."""
+    """epsilon of the Duffing fit of kappa u'' + mu1 u + mu2 u^2 + mu3 u^3 = 0 (the moment's
+    Taylor series about a well's center, mu_n = M_s^(n)/n!; mu1 = K there): the
+    Lindstedt-Poincare frequency to O(a^2), omega^2 = (mu1/kappa)(1 + 3/4 epsilon a^2),
+    derived here; mu2 = 0 gives epsilon = mu3/mu1."""
     a, w2, p0, p2 = sp.symbols("a w_2 p_0 p_2", real=True)
-    L = lambda v: K1 * sp.diff(v, tau, 2) + K1 * v          # kappa omega0^2 = K1
+    L = lambda v: mu1 * sp.diff(v, tau, 2) + mu1 * v        # kappa omega0^2 = mu1
     u1 = a * sp.cos(tau)
     u2 = p0 + p2 * sp.cos(2 * tau)
-    r2 = L(u2) + K2 * u1**2
+    r2 = L(u2) + mu2 * u1**2
     sol = sp.solve([_average(r2), _average(r2 * sp.cos(2 * tau))], [p0, p2])
     u2 = u2.subs(sol)
-    r3 = -kappa * w2 * sp.diff(u1, tau, 2) - 2 * K2 * u1 * u2 - K3 * u1**3
+    r3 = -kappa * w2 * sp.diff(u1, tau, 2) - 2 * mu2 * u1 * u2 - mu3 * u1**3
     w2_sol = sp.solve(_average(r3 * sp.cos(tau)), w2)[0]
-    return sp.expand(sp.simplify(4 * kappa * w2_sol / (3 * K1 * a**2)))
+    return sp.expand(sp.simplify(4 * kappa * w2_sol / (3 * mu1 * a**2)))
 
 
 @dataclass(frozen=True)
 class DuffingFit:
     """The Duffing approximation of one well of the full model (10), about its center:
-    Omega_n^2 = K1 (the stiffness there), epsilon from the Taylor coefficients K1, K2, K3 of the
-    derived moment (effective_epsilon_expr; epsilon_cubic = K3/K1 ignores the asymmetry K2);
+    Omega_n^2 = mu1 (the stiffness there), epsilon from the Taylor coefficients mu1, mu2, mu3 of
+    the derived moment (effective_epsilon_expr; epsilon_cubic = mu3/mu1 ignores the asymmetry
+    mu2; named mu so as not to collide with K_1, K_2, K_3 = K(0), K(pi), K(theta_3));
     damping (c + e u^2) u' from the Taylor series c + c1 u + e u^2 of the derived geometric
     damping coefficient (c1 drops out of the one-harmonic balance; its coupling with the mean
     shift of an asymmetric well, O(K2 c1 A^2), is neglected); xi = c/(2 Omega_n), eta =
@@ -322,9 +361,9 @@ class DuffingFit:
     epsilon_cubic: float
     xi: float
     eta: float
-    K1: float
-    K2: float
-    K3: float
+    mu1: float
+    mu2: float
+    mu3: float
 
     def B(self, M0_: float) -> float:
         """B = M0/Omega_n^2, the static deflection."""
@@ -351,11 +390,11 @@ def well_fit(p: Params, label: str) -> DuffingFit:
         raise ValueError(f"well_fit: {label} at theta = {e.theta:.6g} is a {e.kind}"
                          f"{' (degenerate)' if e.degenerate else ''}, not a well's center")
     th = np.array([e.theta])
-    k1, k2, k3 = (float(evaluate(f"moment@{n}", th, p)[0]) / math.factorial(n)
+    t1, t2, t3 = (float(evaluate(f"moment@{n}", th, p)[0]) / math.factorial(n)
                   for n in (1, 2, 3))
-    eps = float(effective_epsilon_expr().subs({K1: k1, K2: k2, K3: k3, kappa: p.kappa}))
+    eps = float(effective_epsilon_expr().subs({mu1: t1, mu2: t2, mu3: t3, kappa: p.kappa}))
     c0 = float(evaluate("damping_coefficient", th, p)[0])
     c2 = float(evaluate("damping_coefficient@2", th, p)[0]) / 2
-    om = math.sqrt(k1)
-    return DuffingFit(label, e.theta, p.kappa, om, eps, k3 / k1, c0 / (2 * om), c2 / (2 * om),
-                      k1, k2, k3)
+    om = math.sqrt(t1)
+    return DuffingFit(label, e.theta, p.kappa, om, eps, t3 / t1, c0 / (2 * om), c2 / (2 * om),
+                      t1, t2, t3)
