@@ -1,0 +1,77 @@
+"""The chunked sweeps run unchanged on a real Slurm: a single-node cluster is started on this
+machine (workflow/cluster/local_slurm.sh), a reduced sweep is rebuilt through
+snakemake-executor-plugin-slurm with profiles/slurm, and the outputs are byte-identical to the
+same rebuild run locally. `make test-cluster` runs this; it skips, saying why, where Slurm is not
+installed (Debian: apt-get install slurm-wlm munge)."""
+from __future__ import annotations
+
+import filecmp
+import os
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[2]
+SNAKEMAKE = Path(sys.executable).with_name("snakemake")
+SLURM = ROOT / "workflow" / "cluster" / "local_slurm.sh"
+#: the reduced sweep: targets and the config that shrinks them
+TARGETS = ["fig02", "fig04"]
+CONFIG = []
+
+pytestmark = pytest.mark.cluster
+
+
+def _tracked_copy(dest: Path) -> Path:
+    files = subprocess.run(["git", "ls-files", "-co", "--exclude-standard"], cwd=ROOT,
+                           check=True, capture_output=True, text=True).stdout.split()
+    for rel in files:
+        if rel.startswith("results/") or not (ROOT / rel).is_file():
+            continue
+        (dest / rel).parent.mkdir(parents=True, exist_ok=True)
+        shutil.copy2(ROOT / rel, dest / rel)
+    return dest
+
+
+def _snakemake(cwd: Path, env: dict, *args) -> subprocess.CompletedProcess:
+    env = {**os.environ, **env, "PYTHONPATH": str(cwd / "workflow")}
+    return subprocess.run([str(SNAKEMAKE), *args, *TARGETS, *CONFIG], cwd=cwd, env=env,
+                          capture_output=True, text=True, timeout=1800)
+
+
+@pytest.fixture(scope="module")
+def cluster(tmp_path_factory):
+    if not all(shutil.which(x) for x in ("slurmctld", "slurmd", "munged", "sbatch")):
+        pytest.skip("Slurm is not installed (apt-get install slurm-wlm munge)")
+    state = tmp_path_factory.mktemp("slurm")
+    up = subprocess.run([str(SLURM), "start", str(state)], capture_output=True, text=True,
+                        timeout=120)
+    if up.returncode != 0:
+        pytest.skip(f"a local Slurm could not be started: {up.stderr.strip()[-500:]}")
+    yield {"SLURM_CONF": str(state / "slurm.conf"),
+           "PATH": f"{state / 'bin'}{os.pathsep}{os.environ['PATH']}"}
+    subprocess.run([str(SLURM), "stop", str(state)], capture_output=True, timeout=60)
+
+
+def _outputs(repo: Path) -> list[str]:
+    res = repo / "results"
+    return sorted(str(p.relative_to(res)) for p in res.rglob("*")
+                  if p.is_file() and not str(p.relative_to(res)).startswith("logs"))
+
+
+def test_a_reduced_sweep_through_slurm_is_byte_identical_to_a_local_run(cluster, tmp_path):
+    local = _tracked_copy(tmp_path / "local")
+    run = _snakemake(local, {}, "--cores", "2")
+    assert run.returncode == 0, run.stderr[-3000:]
+    remote = _tracked_copy(tmp_path / "slurm")
+    run = _snakemake(remote, cluster, "--profile", "profiles/slurm", "--slurm-no-account",
+                     "--jobs", "4")
+    assert run.returncode == 0, run.stderr[-3000:]
+    assert "slurm" in (run.stdout + run.stderr).lower()     # it really went through the executor
+    names = _outputs(local)
+    assert names and names == _outputs(remote)
+    match, mismatch, errors = filecmp.cmpfiles(local / "results", remote / "results", names,
+                                               shallow=False)
+    assert not mismatch and not errors, (mismatch, errors)
