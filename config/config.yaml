@@ -141,8 +141,8 @@ figures:
   fig14:               # backbones of the free vibration from the exact period; Fig. 14, Eqs. (37)-(43)
     gamma: 0.0
     kappa: 1.0
-    points: 8          # evenly spread energies per branch, plus log clusters at separatrix ends
-    closest: 1.0e-4    # closest relative approach to a separatrix level
+    points: 20         # evenly spread energies per branch, plus log clusters at separatrix ends
+    closest: 1.0e-10   # closest relative approach to a separatrix level
     rotation_span: 1.0 # rotation branch up to this many (H_top - H_min) above the top level
     panels:
       - title: "regions I-III: one well"
