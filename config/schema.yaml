@@ -8,6 +8,7 @@ $defs:
     type: object
     additionalProperties: false
     required: [min, max, n]
+    ordered: [min, max]          # min < max (dipteran.pipeline.config: cross-field keywords)
     properties:
       min: {type: number, exclusiveMinimum: 0}
       max: {type: number, exclusiveMinimum: 0}
@@ -59,7 +60,8 @@ $defs:
     required: [beta, panels, alpha_surface, theta_points, alpha_curves]
     properties:
       beta: {type: number, exclusiveMinimum: 0}
-      panels: {type: array, minItems: 1, maxItems: 4, items: {$ref: "#/$defs/panel"}}
+      panels: {type: array, minItems: 1, maxItems: 4, distinctLetters: true,
+               items: {$ref: "#/$defs/panel"}}
       alpha_surface: {$ref: "#/$defs/range"}
       theta_points: {type: integer, minimum: 11, maximum: 5001}
       alpha_curves:
@@ -68,6 +70,17 @@ $defs:
         maxItems: 12
         items: {type: number, exclusiveMinimum: 0}
 properties:
+  resources:
+    # threads and resources of rules (workflow/rules/common.smk rule_resources): `default`
+    # for every rule, then RULE (a figure name, audit, report, ...) overrides
+    type: object
+    additionalProperties:
+      type: object
+      additionalProperties: false
+      properties:
+        threads: {type: integer, minimum: 1, maximum: 256}
+        mem_mb: {type: integer, minimum: 100, maximum: 1000000}
+        runtime: {type: integer, minimum: 1, maximum: 10080}
   audit:
     type: object
     additionalProperties: false

@@ -10,11 +10,13 @@ properties:
     type: array
     minItems: 2
     maxItems: 40
+    increasing: true         # a grid of energies, walked in order
     items: {type: number, exclusiveMinimum: 0, maximum: 100}
   points:
     type: array
     minItems: 1
     maxItems: 3
+    distinctLetters: true
     items:
       type: object
       additionalProperties: false

@@ -6,7 +6,7 @@ properties:
   cases:
     type: array
     minItems: 1
-    maxItems: 4
+    maxItems: 3              # three colours and letters a-i (three panels per case)
     items:
       type: object
       additionalProperties: false
@@ -24,6 +24,7 @@ properties:
           type: object
           additionalProperties: false
           required: [min, max]
+          ordered: [min, max]
           properties:
             min: {type: number, exclusiveMinimum: 0, maximum: 20}
             max: {type: number, exclusiveMinimum: 0, maximum: 20}

@@ -9,7 +9,7 @@ properties:
   alphas:
     type: array
     minItems: 1
-    maxItems: 6
+    maxItems: 4              # rows (a, b) ... (g, h): two letters of a-h per alpha
     items: {type: number, exclusiveMinimum: 0}
   levels:
     type: object

@@ -9,6 +9,7 @@ properties:
     type: array
     minItems: 2
     maxItems: 2
+    increasing: true         # [low, high]
     items: {type: number, minimum: -10, maximum: 10}
   gamma_levels: {type: integer, minimum: 2, maximum: 60}
   theta_surface_points: {type: integer, minimum: 21, maximum: 2001}

@@ -7,6 +7,7 @@ properties:
     type: array
     minItems: 2
     maxItems: 2
+    increasing: true         # [low, high]
     items: {type: number, minimum: -10, maximum: 10}
   alpha_surface: {$ref: "#/$defs/range"}
   beta_surface: {$ref: "#/$defs/range"}

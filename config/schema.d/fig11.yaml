@@ -2,6 +2,7 @@
 type: object
 additionalProperties: false
 required: [sets, portraits, window, p_max, q_range]
+indexInto: {items: portraits, field: set, list: sets}
 properties:
   sets:
     type: array
@@ -34,4 +35,5 @@ properties:
     type: array
     minItems: 2
     maxItems: 2
+    increasing: true         # [low, high]
     items: {type: number}

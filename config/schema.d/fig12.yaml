@@ -2,6 +2,7 @@
 type: object
 additionalProperties: false
 required: [alpha, beta, gamma, kappa, initial, printed, T_end, points]
+sameLength: [initial, printed]   # one printed form (or null) beside each initial condition
 properties:
   alpha: {type: number, exclusiveMinimum: 0}
   beta: {type: number, exclusiveMinimum: 0}

@@ -12,6 +12,7 @@ properties:
     type: array
     minItems: 1
     maxItems: 3
+    distinctLetters: true
     items:
       type: object
       additionalProperties: false

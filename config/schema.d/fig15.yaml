@@ -8,12 +8,13 @@ properties:
   epsilons:
     type: array
     minItems: 1
-    maxItems: 6
+    maxItems: 4              # surfaces and slices take two letters of a-h per epsilon
     items: {type: number, minimum: -10, maximum: 10}
   xi:
     type: object
     additionalProperties: false
     required: [min, max, n]
+    ordered: [min, max]
     properties:
       min: {type: number, minimum: 0}
       max: {type: number, exclusiveMinimum: 0, maximum: 5}
