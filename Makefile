@@ -1,12 +1,16 @@
-# `make`      : set up the pinned environment in .venv/ and rebuild every result (snakemake).
-# `make test` : set up the same environment and run every test.
+# `make`           : set up the pinned environment in .venv/ and rebuild every result (snakemake);
+#                    after an interruption it resumes (workflow/scripts/rebuild.py).
+# `make test`      : every test; the pipeline is rebuilt ONCE into a scratch clone and the figure
+#                    tests read that rebuild (tests/conftest.py).
+# `make test-fast` : every test that does not need the rebuild.
 PY      ?= python3
 VENV    := .venv
 BIN     := $(VENV)/bin
 UV_VER  := 0.13.14
 CORES   ?= all
+PYTEST  := $(BIN)/python -m pytest -n 2 --dist loadfile -ra
 
-.PHONY: all env rebuild test bench clean-env
+.PHONY: all env rebuild test test-fast bench clean-env
 all: rebuild
 
 env: $(VENV)/.synced
@@ -19,10 +23,13 @@ $(VENV)/.synced: requirements.lock pyproject.toml
 	touch $@
 
 rebuild: env
-	$(BIN)/snakemake --cores $(CORES)
+	$(BIN)/python workflow/scripts/rebuild.py --cores $(CORES)
 
 test: env
-	$(BIN)/python -m pytest -n 2 --dist loadfile -ra
+	$(PYTEST)
+
+test-fast: env
+	$(PYTEST) -m "not rebuild"
 
 bench: env
 	$(BIN)/python workflow/scripts/bench.py

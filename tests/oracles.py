@@ -1,13 +1,12 @@
 """Independent oracles shared by the figure tests: the geometry typed by hand (D = squared
 spring length in its stable form, PEN, M = dPEN/dtheta, K = dM/dtheta), and a builder that
-makes figures from the committed config into a scratch folder."""
+reads the figures of the session's one rebuild (tests/conftest.py)."""
 import math
 
 import numpy as np
 import pandas as pd
 
-from dipteran import figures
-
+from conftest import rebuild_root
 from dipteran.pipeline import config
 
 
@@ -35,13 +34,15 @@ def theta3(al, be, ga=0.0):
 
 
 def build(names, tmp_path_factory) -> dict:
-    """name -> (config block, plotted table) for each figure, built into scratch folders."""
-    cfg = config.load("config/config.yaml", "config/schema.yaml")["figures"]
+    """name -> (config block, plotted table) for each figure, read from the session's one
+    rebuild of the pipeline (tests/conftest.py): no figure is built twice per test run."""
+    repo = rebuild_root(tmp_path_factory)
+    cfg = config.load(repo / "config" / "config.yaml", repo / "config" / "schema.yaml")["figures"]
     out = {}
     for name in names:
-        paths = {k: tmp_path_factory.mktemp(name) / f"{name}.{k}" for k in ("png", "svg", "csv")}
-        figures.run(name, cfg[name], paths)
-        assert all(paths[k].stat().st_size > 0 for k in paths)
+        paths = {k: repo / "results" / sub / f"{name}.{k}"
+                 for sub, k in (("figures", "png"), ("figures", "svg"), ("data", "csv"))}
+        assert all(paths[k].stat().st_size > 0 for k in paths), paths
         out[name] = (cfg[name], pd.read_csv(paths["csv"]))
     return out
 

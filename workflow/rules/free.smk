@@ -6,10 +6,14 @@ ELLIPTIC_TABLE = f"{RESULTS}/tables/elliptic_vs_full.csv"
 rule elliptic_table:
     message: "Tabulating the elliptic forms against the full model -> {output.csv}"
     input:
-        LIB,
+        code=import_closure("dipteran.figures.ext_elliptic_error", scripts=["elliptic_table.py"]),
         tidy=f"{RESULTS}/data/ext_elliptic_error.csv",
     output:
-        csv=ELLIPTIC_TABLE,
+        csv=kept(ELLIPTIC_TABLE),
+    threads: rule_resources("elliptic_table")["threads"]
+    resources:
+        mem_mb=rule_resources("elliptic_table")["mem_mb"],
+        runtime=rule_resources("elliptic_table")["runtime"],
     log:
         f"{RESULTS}/logs/elliptic_table.log",
     script:

@@ -1,9 +1,22 @@
-"""Send a script's logging and warnings to the rule's log file."""
+"""The start of every rule script: the job's thread count for numba, OpenBLAS and OpenMP (the
+rule's `threads:`, so two jobs on two cores do not each spin up every core), and the script's
+logging and warnings sent to the rule's log file.  Call it before importing numpy or dipteran."""
 import logging
+import os
+import sys
 import warnings
+
+THREAD_VARIABLES = ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS",
+                    "NUMBA_NUM_THREADS")
 
 
 def to_log(snakemake):
+    threads = max(1, int(snakemake.threads))
+    for var in THREAD_VARIABLES:
+        os.environ[var] = str(threads)
+    if "numba" in sys.modules:           # imported already (by the script preamble): cap it
+        import numba
+        numba.set_num_threads(min(threads, numba.config.NUMBA_NUM_THREADS))
     logging.basicConfig(filename=snakemake.log[0], level=logging.INFO, force=True,
                         format="%(levelname)s %(name)s: %(message)s")
     logging.captureWarnings(True)

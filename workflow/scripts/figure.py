@@ -1,13 +1,20 @@
-"""Rule figNN: build one paper figure from its config block (library: dipteran.figures)."""
+"""Rule figNN: build one paper figure from its config block (library: dipteran.figures).
+An error inside the computation is reported with the config key it came from."""
 import sys
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).parent))
 from _log import to_log  # noqa: E402
 
-from dipteran import figures  # noqa: E402
-
 log = to_log(snakemake)  # noqa: F821
+
+from dipteran import figures  # noqa: E402
+from dipteran.pipeline.config import blame  # noqa: E402
+
+name, cfg = snakemake.params.name, snakemake.params.cfg  # noqa: F821
 out = {k: snakemake.output[k] for k in ("png", "svg", "csv")}  # noqa: F821
-table = figures.run(snakemake.params.name, snakemake.params.cfg, out)  # noqa: F821
-log.info("%s: %d plotted numbers", snakemake.params.name, len(table))  # noqa: F821
+try:
+    table = figures.run(name, cfg, out)
+except (ValueError, TypeError, IndexError, KeyError, ZeroDivisionError, ArithmeticError) as err:
+    raise blame(err, cfg, f"figures.{name}") from err
+log.info("%s: %d plotted numbers", name, len(table))
