@@ -1,17 +1,19 @@
 # Shared helpers: configuration validated before any job runs, figure registry, paths, the
 # exact inputs of each rule (the import closure of the code it runs), threads and resources.
 # Parsing stays cheap (`snakemake -n` on an up-to-date tree in about a second): nothing of the
-# model is imported here; figure sections and imports are read from the sources with `ast`.
-import ast
+# model is imported here; figure sections and imports are read from the sources
+# (workflow/scripts/_deps.py).
 import os
-import re
-from functools import lru_cache
+import sys
 
 from dipteran.pipeline.config import ConfigError, validate_workflow_config
+from dipteran.pipeline.provenance import config_hash, source_hash
 
 # a --configfile is layered over config/config.yaml: the merged result is what is validated,
 # and an error names the file the offending key came from
-CONFIG_FILES = [str(f) for f in getattr(workflow, "configfiles", [])] or ["config/config.yaml"]
+# (in order of precedence: the Snakefile's `configfile:`, then each --configfile)
+_CLI_FILES = [str(f) for f in workflow.config_settings.configfiles]
+CONFIG_FILES = [str(f) for f in workflow.configfiles if str(f) not in _CLI_FILES] + _CLI_FILES
 try:
     validate_workflow_config(config, CONFIG_FILES, Path(workflow.basedir) / "config" / "schema.yaml")
 except ConfigError as _err:
@@ -21,90 +23,19 @@ os.environ["DIPTERAN_CONFIGFILES"] = os.pathsep.join(CONFIG_FILES)   # for error
 RESULTS = "results"
 DERIVATIONS = f"{RESULTS}/derivations/derivations.md"
 AUDIT = f"{RESULTS}/tables/equation_audit.csv"
-REPORT = [f"{RESULTS}/report/index.html", f"{RESULTS}/report/README.md"]
-LIBRARY = Path(workflow.basedir, "workflow")        # the folder holding the dipteran package
-SCRIPTS = Path(workflow.basedir, "workflow", "scripts")
+REPORT = [f"{RESULTS}/report/index.html", f"{RESULTS}/report/README.md",
+          f"{RESULTS}/report/erratum.html"]
 MATPLOTLIBRC = "workflow/dipteran/pipeline/matplotlibrc"
 
-
-def _relative(path: Path) -> str:
-    return os.path.relpath(path, workflow.basedir)
-
-
-@lru_cache(maxsize=None)
-def _module_file(name: str):
-    """The source file of dipteran module `name` (a package's __init__.py), or None."""
-    base = LIBRARY.joinpath(*name.split("."))
-    for f in (base.with_suffix(".py"), base / "__init__.py"):
-        if f.is_file():
-            return f
-    return None
-
-
-#: `import a.b, c` and `from .a import (b, c)` statements at any indentation (function-level
-#: imports count too); a regex, not ast: parsing every source costs ~10 ms a file at each parse
-_IMPORT = re.compile(r"^[ \t]*(?:import[ \t]+([\w., \t]+)|from[ \t]+(\.*[\w.]*)[ \t]+import[ \t]+"
-                     r"(\([^)]*\)|[^\n#]+))", re.M)
-
-
-@lru_cache(maxsize=None)
-def _imports(path: Path, package: str):
-    """Names of the dipteran modules that the source file `path` imports; `package`
-    resolves relative imports."""
-    found = []
-    for plain, base, names in _IMPORT.findall(path.read_text()):
-        if plain:
-            found += [n.split(" as ")[0].strip() for n in plain.split(",")]
-            continue
-        level = len(base) - len(base.lstrip("."))
-        if level:
-            parts = package.split(".")[: len(package.split(".")) - level + 1]
-            base = ".".join(parts + ([base.lstrip(".")] if base.lstrip(".") else []))
-        found.append(base)
-        found += [f"{base}.{n.split(' as ')[0].strip()}" for n in names.strip("()").split(",")
-                  if n.strip()]                            # `from pkg import module`
-    return tuple(n for n in found if n.split(".")[0] == "dipteran" and _module_file(n))
-
-
-def import_closure(*roots: str, scripts=()) -> list[str]:
-    """Every dipteran source file that importing the modules `roots` (and running the rule
-    scripts `scripts`) executes: the modules, their parent packages, transitively."""
-    todo, seen, files = list(roots), set(), set()
-    for s in [*scripts, "_log.py"] if scripts else []:    # every script imports _log
-        files.add(SCRIPTS / s)
-        todo += _imports(SCRIPTS / s, "")
-    while todo:
-        name = todo.pop()
-        parts = name.split(".")
-        for i in range(1, len(parts) + 1):          # importing a.b.c runs a, a.b, a.b.c
-            mod = ".".join(parts[:i])
-            if mod in seen or _module_file(mod) is None:
-                continue
-            seen.add(mod)
-            f = _module_file(mod)
-            files.add(f)
-            pkg = mod if f.name == "__init__.py" else mod.rpartition(".")[0]
-            todo += _imports(f, pkg)
-    return sorted(_relative(f) for f in files)
-
-
-def package_modules(package: str) -> list[str]:
-    """Every module of a package (for code that imports its siblings by name at run time)."""
-    folder = LIBRARY.joinpath(*package.split("."))
-    return [f"{package}.{f.stem}" for f in sorted(folder.glob("*.py")) if f.stem != "__init__"]
+sys.path.insert(0, str(Path(workflow.basedir, "workflow", "scripts")))
+from _deps import import_closure, package_modules, section as _section_of  # noqa: E402
 
 
 def _section(name: str) -> str:
-    """SECTION of dipteran.figures.NAME, read from its source (a string constant)."""
-    path = LIBRARY / "dipteran" / "figures" / f"{name}.py"
-    if not path.is_file():
-        raise WorkflowError(f"config key figures.{name}: no figure module {_relative(path)}")
-    for node in ast.parse(path.read_bytes()).body:
-        if (isinstance(node, ast.Assign) and any(getattr(t, "id", "") == "SECTION"
-                                                  for t in node.targets)
-                and isinstance(node.value, ast.Constant)):
-            return node.value.value
-    raise WorkflowError(f"{_relative(path)}: no module-level SECTION = '...' string")
+    try:
+        return _section_of(name)
+    except ValueError as err:
+        raise WorkflowError(str(err))
 
 
 #: figure -> paper section (the report's category): every configured figure, in paper order
