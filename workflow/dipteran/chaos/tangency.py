@@ -1,0 +1,103 @@
+"""The first homoclinic (heteroclinic) tangency of system (10) in M0, at fixed Omega0 and xi.
+
+g(M0) = max over the phase of the manifold separation d (`chaos.manifolds.separation`) is
+negative while the unstable manifold of the saddle orbit lies inside the stable one and
+crosses zero where they first touch: the tangency, above which the manifolds intersect
+transversally (a horseshoe: Smale-Birkhoff).  It is located by bracketing and bisection-safe
+root finding (Brent) in M0.  Melnikov's first-order prediction of the same point is
+p.xi * R(Omega0) (`chaos.melnikov.melnikov_threshold`); the ratio tends to 1 as xi -> 0.
+
+The error estimate is the change of the located M0 when the manifolds are resolved twice as
+coarsely (half the points per fundamental domain, a start 10x farther from the saddle), plus
+the bracket tolerance.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.optimize import brentq
+
+from dipteran.chaos.manifolds import ORBITS, geometry, separation
+from dipteran.core.params import Params
+
+#: relative tolerance of the root in M0
+XTOL = 1e-6
+
+
+@dataclass(frozen=True)
+class Tangency:
+    """M0 of the first tangency at (p.xi, Omega0), its error estimate, the bracket used and
+    the number of separation evaluations."""
+
+    M0: float
+    error: float
+    orbit: str
+    Omega: float
+    xi: float
+    bracket: tuple[float, float]
+    evaluations: int
+
+
+def _g(p, orbit, s0, points):
+    """g(M0) = max d, the saddle orbit continued from the nearest M0 already computed."""
+    calls, known = [], {}
+
+    def g(M0):
+        calls.append(M0)
+        near = min(known, key=lambda m: abs(m - M0)) if known else None
+        guess = None if near is None else base + known[near] * (M0 / near)
+        sep = separation(p.replace(M0=float(M0)), orbit, s0=s0, points=points, guess=guess)
+        known[M0] = sep.saddle.y0 - base            # the orbit's offset grows like M0
+        return sep.max_d
+
+    base = np.array([geometry(p, orbit).saddle, 0.0])
+    return g, calls
+
+
+def _locate(p, orbit, guess, s0, points):
+    """The root of g by growing a bracket from guess (g is nearly linear in M0)."""
+    g, calls = _g(p, orbit, s0, points)
+    lo, hi = 0.8 * guess, 1.25 * guess
+    g_lo = g(lo)
+    while g_lo >= 0 and lo > 1e-6 * guess:       # the tangency lies below: step down
+        hi, lo = lo, 0.5 * lo
+        g_lo = g(lo)
+    g_hi = g(hi) if g_lo < 0 else np.nan
+    for _ in range(30):
+        if g_lo < 0 < g_hi:
+            break
+        lo, g_lo, hi = hi, g_hi, 1.25 * hi           # step up, continuing the saddle orbit
+        g_hi = g(hi)
+    else:
+        raise RuntimeError(f"tangency: no sign change of the manifold separation for M0 in "
+                           f"[{lo:.3g}, {hi:.3g}] at Omega0 = {p.Omega}, xi = {p.xi}")
+    root = brentq(g, lo, hi, xtol=XTOL * lo, rtol=4 * np.finfo(float).eps)
+    return root, (lo, hi), len(calls)
+
+
+def tangency(p: Params, Omega: float, orbit: str = "homoclinic", guess: float | None = None,
+             points: int = 64, s0: float = 1e-7) -> Tangency:
+    """The critical M0 at p.xi (and p's alpha, beta, gamma, kappa) of the first `orbit`
+    ('homoclinic' | 'heteroclinic') tangency at forcing frequency Omega.
+
+    guess: a starting M0 (default 2 xi, then the bracket grows); points, s0: resolution of
+    the manifolds.  ValueError where the orbit does not exist at p or xi = 0."""
+    if not isinstance(p, Params):
+        raise ValueError(f"p: must be a dipteran.Params, got {type(p).__name__}")
+    if orbit not in ORBITS:
+        raise ValueError(f"orbit = {orbit!r}: must be one of {ORBITS}")
+    if p.xi <= 0:
+        raise ValueError(f"p.xi = {p.xi}: must be > 0 (without damping the manifolds "
+                         f"intersect at any M0 > 0)")
+    if isinstance(Omega, bool) or not isinstance(Omega, (int, float)) or not Omega > 0:
+        raise ValueError(f"Omega = {Omega!r}: must be a number > 0")
+    geometry(p, orbit)
+    q = p.replace(Omega=float(Omega))
+    guess = 2.0 * p.xi if guess is None else float(guess)
+    if not guess > 0:
+        raise ValueError(f"guess = {guess!r}: must be > 0")
+    fine, bracket, n = _locate(q, orbit, guess, s0, points)
+    coarse, _, n2 = _locate(q, orbit, fine, 10 * s0, points // 2)
+    error = abs(fine - coarse) + XTOL * fine
+    return Tangency(float(fine), float(error), orbit, float(Omega), p.xi, bracket, n + n2)
