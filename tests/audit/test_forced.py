@@ -3,26 +3,28 @@ and the simulation it rests on checked against the linear closed form."""
 import numpy as np
 import pytest
 
-from dipteran.audit import engine as audit
-
+from dipteran.audit import engine as E
 from dipteran.audit import forced as forced_audit
-
 from dipteran.core import printed
 
 
-@pytest.fixture(scope="module")
-def rows():
-    return forced_audit.audit_evidence()
-
-
-def test_one_row_per_printed_part(rows):
+def test_one_row_per_printed_part():
+    rows = forced_audit.evidence()
     parts = [pt.name for n in ("44", "45", "46", "47", "48", "49", "backbone")
              for pt in printed.EQUATIONS[n].parts]
     assert sorted(r.equation for r in rows) == sorted(parts)
-    assert all(r.verdict in audit.VERDICTS and r.verdict != "pending" for r in rows)
-    for r in rows:
-        if r.verdict == "disagrees":
-            assert r.counterexample and r.derived
+    assert all(isinstance(r, (E.Audited, E.Definition)) for r in rows)
+
+
+def test_the_normalized_duffing_rhs_is_the_duffing_equation():
+    """duffing.normalized_rhs against the hand-written oracle kappa x'' = B sin(s t) -
+    2 (xi + eta x^2) x' - x - eps x^3."""
+    from dipteran.forced import duffing
+    k, xi, eps, B, s_, eta = 1.3, 0.1, 0.2, 0.4, 1.1, 0.05
+    f = duffing.normalized_rhs(k, xi, eps, B, s_, eta)
+    t, x, v = 0.7, 0.4, -0.3
+    want = (B * np.sin(s_ * t) - 2 * (xi + eta * x**2) * v - x - eps * x**3) / k
+    assert f(t, (x, v)) == pytest.approx((v, want), rel=1e-14)
 
 
 @pytest.mark.parametrize("s_", [0.5, 1.0, 1.7])

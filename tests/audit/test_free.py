@@ -11,9 +11,10 @@ import sympy as sp
 from scipy.integrate import solve_ivp
 
 import dipteran
+from dipteran.audit import engine as E
 from dipteran.audit import free as free_audit
 from dipteran.core import printed
-from dipteran.audit.engine import VERDICTS
+from dipteran.free.printed_recipe import printed_recipe
 from dipteran.core.symbols import K, M0, T, omega, theta, theta_3, theta_4, xi, xi0
 
 
@@ -32,7 +33,7 @@ def test_printed_recipe_gives_half_the_period():
     event location (the second return of omega to 0, oracle right-hand side)."""
     p = dipteran.Params(1.0, 1.5)
     th0 = 0.5
-    rec = free_audit.printed_recipe(p, pen_oracle(th0, 1.0, 1.5, 0.0))
+    rec = printed_recipe(p, pen_oracle(th0, 1.0, 1.5, 0.0))
     sol = solve_ivp(lambda t, y: (y[1], -moment_oracle(y[0], 1.0, 1.5, 0.0)), (0, 20), (th0, 0.0),
                     method="DOP853", rtol=1e-12, atol=1e-13, events=lambda t, y: y[1])
     T_ode = [t for t in sol.t_events[0] if t > 1e-9][1]
@@ -43,7 +44,7 @@ def test_printed_recipe_gives_half_the_period():
 
 def test_printed_recipe_refuses_where_38_is_not_real():
     with pytest.raises(ValueError, match=r"38\.(ini|fin)"):
-        free_audit.printed_recipe(dipteran.Params(2.5, 1.0), 0.5)
+        printed_recipe(dipteran.Params(2.5, 1.0), 0.5)
 
 
 @pytest.mark.parametrize("kind, lin, cub", [
@@ -135,16 +136,21 @@ def test_62_is_no_orbit_of_60_even_where_61_holds():
 
 
 def test_evidence_rows_cover_the_free_vibration_parts():
-    rows = {r.equation: r for r in free_audit.audit_evidence()}
+    rows = {r.equation: r for r in free_audit.evidence()}
     wanted = [pt.name for n in ("32", "33", "34", "35", "36", "37", "38", "39", "40", "41", "42",
                                 "43", "50", "51", "52", "55", "56", "57", "60", "61", "62")
-              for pt in printed.EQUATIONS[n].parts
-              if pt.name not in ("38.H1", "42.H2", "43.H1")]      # audit.py checks those
+              for pt in printed.EQUATIONS[n].parts]
     assert sorted(rows) == sorted(wanted)
-    for r in rows.values():
-        assert r.verdict in VERDICTS
-        if r.verdict in ("agrees_up_to", "disagrees"):
-            assert r.counterexample, r.equation
+    assert all(isinstance(r, (E.Audited, E.Definition)) for r in rows.values())
+
+
+def test_the_pen_of_the_32_constraint_is_the_derived_one():
+    """_below uses model.derived()'s PEN: oracle pen_oracle at a point just above/below."""
+    from dipteran.core.symbols import H, alpha, beta, gamma, theta
+    pt = {alpha: 1.0, beta: 1.5, gamma: 0.3, theta: 0.8}
+    e0 = pen_oracle(0.8, 1.0, 1.5, 0.3)
+    assert free_audit._below({**pt, H: e0 + 2 * free_audit.EDGE})
+    assert not free_audit._below({**pt, H: e0 + free_audit.EDGE / 2})
 
 
 def test_moduli_from_energy_stated_in_rows_33_to_35():

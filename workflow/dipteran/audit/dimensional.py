@@ -30,7 +30,8 @@ def evidence() -> list:
     ]
     pe = model.potential_elastic + model.potential_gravity
     rows.append(Audited("2", (Symbolic(plain(rhs("2")), sp.diff(plain(pe), theta),
-                                       via=lambda e: sp.diff(e, theta)),),
+                                       via=lambda e: sp.diff(e, theta),
+                                       corrected=plain(pe)),),
                         "compared through d/dtheta (a potential is fixed up to a constant): "
                         "the gravity term 2 m g d is printed without (1 - cos theta), so it "
                         "exerts no moment, and a + b stands for a^2 + b^2", shown=pe))
@@ -49,6 +50,7 @@ def evidence() -> list:
     rows.append(Audited("5", (Symbolic(
         part("5").expr.lhs, model.eom_dimensional,
         via=lambda e: plain(e.subs(fill).doit() - Q),
+        corrected=part("5").expr.lhs.subs(printed.dPsi_dth, dPsi_dthd),
         up_to=(UpTo("typo: dPsi/dthetadot, not dPsi/dtheta",
                     printed={printed.dPsi_dth: dPsi_dthd}),)),),
         "the printed operator applied to the model's KE, PE, Psi, Q; with dPsi/dtheta the "

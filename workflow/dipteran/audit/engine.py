@@ -13,16 +13,19 @@ A Spec is one of
   Audited(equation, checks, note="", shown=None)
       checks: one or more of the evidence types below (the first is the *primary* one, the one
       the mutation tests mutate); shown: the derived form for the "derived" column (a sympy
-      expression, rendered by the engine; default: the derived side of the first Symbolic).
+      expression, rendered by the engine; default: the corrected form, else the derived side,
+      of the first Symbolic).
   Definition(equation, derived=None, note="")
       the part defines a symbol, a set or a model choice: nothing to check.
   Pending(equation, note)
       the evidence needs numerics not yet built (today only the chaos rows).
 
 Evidence types, and the threshold that decides each
-  Symbolic(printed, derived, via=None, mode="equal", up_to=(), holds_when=None, constraint=None)
+  Symbolic(printed, derived, via=None, mode="equal", up_to=(), holds_when=None, constraint=None,
+           corrected=None)
       compares via(printed) with derived (via: e.g. a residual or dH/dT computed *from* the
-      printed form; default identity).  sympy.simplify first (Settings.symbolic), then the
+      printed form; default identity; corrected: the derived form that belongs in the printed
+      form's place, needed where via is set: the tests put it there and expect "agrees").  sympy.simplify first (Settings.symbolic), then the
       maximum relative difference at Settings.points random points (DOMAIN) at Settings.dps
       digits against ``numeric_tolerance(dps) = 10**(DIGITS_LOST - dps)``.
       mode "proportional": equal up to one constant nonzero factor (an equation or a zero set).
@@ -58,7 +61,7 @@ from dipteran.core import model, printed
 from dipteran.core.printed import part
 from dipteran.core.symbols import (K, M0, Omega, T, a, alpha, b, beta, c, d, g, gamma, k,
                                    kappa, l, m, m0, omega, omega0, omega_n, phi, t, theta,
-                                   xi, H, theta_3, xi0, A_p, B, epsilon, s, Omega_n)
+                                   xi, H, theta_3, xi0, A_p, B, epsilon, s, Omega_n, lam)
 
 AGREES, AGREES_UP_TO, DISAGREES = "agrees", "agrees_up_to", "disagrees"
 DEFINITION, PENDING = "definition", "pending"
@@ -100,7 +103,9 @@ DOMAIN = {
     b: (0.01, 1.0), c: (0.0, 2.0), g: (1.0, 10.0), m0: (0.0, 1.0), omega0: (0.5, 50.0),
     t: (0.0, 5.0), thd: (-5.0, 5.0), thdd: (-5.0, 5.0), theta_3: (0.1, 2.0), xi0: (0.0, 0.5),
     printed.omega_print: (0.5, 50.0), A_p: (0.05, 1.5), epsilon: (-1.0, 1.0), s: (0.2, 3.0),
-    Omega_n: (0.5, 3.0), printed.K_1: (0.1, 3.0), B: (0.05, 2.0),
+    Omega_n: (0.5, 3.0), printed.K_1: (0.1, 3.0), B: (0.05, 2.0), lam: (-3.0, 3.0),
+    printed.a11: (-3.0, 3.0), printed.a12: (-3.0, 3.0), printed.a21: (-3.0, 3.0),
+    printed.a22: (-3.0, 3.0), printed.p: (-3.0, 3.0), printed.q: (-3.0, 3.0),
 }
 #: a readable first counterexample: the paper's prototype (alpha = 1, beta = 1.5), gravity on
 SHOWCASE = {alpha: 1.0, beta: 1.5, gamma: 0.5, kappa: 2.0, xi: 0.1, M0: 0.3, Omega: 1.2,
@@ -108,7 +113,9 @@ SHOWCASE = {alpha: 1.0, beta: 1.5, gamma: 0.5, kappa: 2.0, xi: 0.1, M0: 0.3, Ome
             omega_T: -0.5, H: 0.05, K: -0.8, m: 0.02, d: 0.1, k: 50.0, l: 0.05, a: 0.05,
             b: 0.075, c: 0.3, g: 9.81, m0: 0.01, omega0: 20.0, t: 0.3, thd: 1.5, thdd: -2.0,
             theta_3: 0.7, xi0: 0.1, printed.omega_print: 25.0, A_p: 0.5, epsilon: 0.3,
-            s: 1.3, Omega_n: 2.0, printed.K_1: 0.8, B: 0.5}
+            s: 1.3, Omega_n: 2.0, printed.K_1: 0.8, B: 0.5, lam: 0.7, printed.a11: 0.3,
+            printed.a12: 1.1, printed.a21: -0.8, printed.a22: 0.2, printed.p: 0.5,
+            printed.q: -0.4}
 
 Transform = Union[Mapping, Callable, None]
 
@@ -140,6 +147,8 @@ class Symbolic:
     up_to: tuple = ()
     holds_when: UpTo | None = None
     constraint: Callable | None = None
+    corrected: object = None     # the derived form in the printed form's place (default:
+                                 # derived; needed where via is set)
 
     def __post_init__(self):
         if self.mode not in ("equal", "proportional"):
@@ -409,7 +418,8 @@ def decide(spec: Spec, settings: Settings) -> Row:
     ce = worst.counterexample or next((x.counterexample for x in decisions
                                        if x.counterexample), "")
     shown = spec.shown if spec.shown is not None else next(
-        (ev.derived for ev in spec.checks if isinstance(ev, Symbolic)), None)
+        (ev.derived if ev.corrected is None else ev.corrected
+         for ev in spec.checks if isinstance(ev, Symbolic)), None)
     note = _join(spec.note, *(x.how for x in decisions))
     return Row(spec.equation, worst.verdict, _printed_text(spec.equation), _text(shown), ce,
                note)
@@ -423,10 +433,9 @@ def _text(expr) -> str:
     """Readable one-line form (theta(t) shown as theta; integrals kept as printed)."""
     if expr is None:
         return ""
-    if not isinstance(expr, sp.Basic):
-        expr = sp.sympify(expr) if not isinstance(expr, str) else expr
-        if isinstance(expr, str):
-            return expr
+    if isinstance(expr, str):
+        raise TypeError(f"the derived column is rendered from a sympy expression, not {expr!r}")
+    expr = sp.sympify(expr)
     return sp.sstr(expr if expr.has(sp.Integral) else plain(expr, keep_omega_n=True))
 
 

@@ -349,15 +349,14 @@ def _duffing() -> list:
                    f"its stiffness is 2 theta_3^2 at the wells and -theta_3^2 at 0 (alpha=1, "
                    f"beta=1.5: {fmt(2 * th3.theta**2, 4)} and {fmt(-th3.theta**2, 4)}) where "
                    f"(11) has K_3 = {fmt(K3, 4)} and K(0) = {fmt(K0, 4)}"),
-        Audited("51", (Symbolic(H3, sp.Integer(0), via=dHdT(force), up_to=(norm,)),),
+        Audited("51", (Symbolic(H3, sp.Integer(0), via=dHdT(force), up_to=(norm,),
+                                corrected=kappa * omega**2 / 2 + (theta**2 - theta_3**2)**2 / 4),),
                 f"compared: dH_3/dT along (50) against 0 (theta_4 = -theta_3); kappa = 2, "
                 f"theta_3 = {fmt(th3.theta, 6)} (alpha=1, beta=1.5), from (0.3, 0.4): the "
-                f"printed H_3 drifts by {fmt(drift, 3)} along (50) (DOP853)",
-                sp.Eq(printed.H_3, kappa * omega**2 / 2 + (theta - theta_3)**2
-                      * (theta - theta_4)**2 / 4)),
+                f"printed H_3 drifts by {fmt(drift, 3)} along (50) (DOP853)"),
         Audited("52.theta", (
             Symbolic(rhs("52.theta"), sp.Integer(0), via=residual_in(force), up_to=(norm,),
-                     constraint=lambda q: q[theta_3] > 0),
+                     constraint=lambda q: q[theta_3] > 0, corrected=hom),
             Symbolic(rhs("52.theta"), hom, up_to=(norm,))),
             "compared: the residual kappa theta'' + theta (theta^2 - theta_3^2) of the printed "
             "form in (50), and the form against the homoclinic orbit of (50); the time scale "
@@ -394,7 +393,8 @@ def _pendulum() -> list:
                    f"with the linear stiffness K(0) (alpha=2.5, beta=1: K_1 = {fmt(pend.K1, 6)}); "
                    f"its saddle stiffness -K_1 differs from K(pi) = {fmt(Kpi, 6)}"),
         Audited("55.K1", (Symbolic(rhs("55.K1"), dv["K1"],
-                                   via=lambda e: K_of(e).subs(printed.theta_1, 0)),),
+                                   via=lambda e: K_of(e).subs(printed.theta_1, 0),
+                                   corrected=printed.Kf(printed.theta_1)),),
                 "K_1 = K(theta_1) with theta_1 = 0 of Eq. (17): the pendulum's center is the "
                 "model's center (regions II, III)"),
         Audited("55.theta1", (Numeric(float(rhs("55.theta1")), center, "exact",
@@ -403,16 +403,16 @@ def _pendulum() -> list:
                 f"K(pi) = {fmt(Kpi, 6)} < 0 at alpha=2.5, beta=1: a pendulum centred at pi "
                 f"sits on a saddle of (11); (17) and (56) put the center at 0",
                 sp.Eq(printed.theta_1, 0)),
-        Audited("56", (Symbolic(H4, sp.Integer(0), via=dHdT(force), up_to=(unit,)),),
+        Audited("56", (Symbolic(H4, sp.Integer(0), via=dHdT(force), up_to=(unit,),
+                                corrected=kappa * omega**2 / 2 + K_1 * (1 - sp.cos(theta))),),
                 f"compared: dH_4/dT along (55) against 0; alpha=2.5, beta=1 (K_1 = "
                 f"{fmt(pend.K1, 6)}, kappa = 1), from (1, 0): the printed H_4 drifts by "
-                f"{fmt(drift, 3)} along (55)", sp.Eq(printed.H_4, kappa * omega**2 / 2
-                                                   + K_1 * (1 - sp.cos(theta)))),
+                f"{fmt(drift, 3)} along (55)"),
     ]
     for sign, tag in ((1, "plus"), (-1, "minus")):
         rows.append(Audited(f"57.theta.{tag}", (
             Symbolic(rhs(f"57.theta.{tag}"), sp.Integer(0), via=residual_in(force),
-                     up_to=(unit,)),),
+                     up_to=(unit,), corrected=sign * het),),
             "compared: the residual kappa theta'' + K_1 sin(theta) of the printed form in "
             "(55); a heteroclinic orbit (the text says homoclinic)", sign * het))
         rows.append(Audited(f"57.omega.{tag}", (
@@ -447,16 +447,16 @@ def _soft_duffing() -> list:
                    f"a model choice; only K < 0 gives the single soft well (center 0, saddles "
                    f"+-pi; alpha=2.5, beta=1: K = {fmt(K_val, 6)}); K > 0 would make 0 a saddle "
                    f"and +-pi centers. The paper leaves K unspecified"),
-        Audited("61", (Symbolic(H5, sp.Integer(0), via=dHdT(force), up_to=(sign_K,)),),
+        Audited("61", (Symbolic(H5, sp.Integer(0), via=dHdT(force), up_to=(sign_K,),
+                                corrected=kappa * omega**2 / 2 + K * (theta**2 - sp.pi**2)**2 / 4),),
                 f"compared: dH_5/dT along (60) against 0; alpha=2.5, beta=1 (K = "
                 f"{fmt(K_val, 6)}, kappa = 1), from (1, 0): the printed H_5 drifts by "
-                f"{fmt(drift, 3)} along (60)",
-                sp.Eq(printed.H_5, kappa * omega**2 / 2 + K * (theta**2 - sp.pi**2)**2 / 4)),
+                f"{fmt(drift, 3)} along (60)"),
     ]
     for sign, tag in ((1, "plus"), (-1, "minus")):
         rows.append(Audited(f"62.theta.{tag}", (
             Symbolic(rhs(f"62.theta.{tag}"), sp.Integer(0), via=residual_in(force),
-                     up_to=(sign_K,), constraint=soft_well),),
+                     up_to=(sign_K,), constraint=soft_well, corrected=sign * het),),
             f"compared: the residual kappa theta'' + K theta (theta^2 - pi^2) of the printed "
             f"form in (60); with x = tanh T it is ({coeff[1]}) x + ({coeff[3]}) x^3 (sympy), "
             f"zero only if both coefficients vanish ({need or 'no K does'}); the orbit must end "

@@ -12,7 +12,7 @@ import sympy as sp
 from dipteran.audit.engine import (KAPPA_1, Audited, Definition, Symbolic, UpTo, plain, rhs)
 from dipteran.core import model, printed
 from dipteran.core.printed import part
-from dipteran.core.symbols import K, alpha, beta, gamma, theta, theta_i
+from dipteran.core.symbols import K, alpha, beta, gamma, lam, theta, theta_i
 
 #: where a figure shows the verdict (Sections 3-4); appended to the row's note
 FIGURE_EVIDENCE = {
@@ -93,7 +93,7 @@ def _row(name, derived, note="", **kw):
 @lru_cache(maxsize=1)
 def evidence() -> list:
     dv = model.derived()
-    n0 = {printed.n: 0}
+    n0 = {printed.n: 1}
     rows = [
         _row("12", dv["potential"], "PE/(2 k l^2)"),
         _row("13a.PEN1", dv["PEN1"], "PEN(0)"),
@@ -107,15 +107,16 @@ def evidence() -> list:
     for name in ("17.theta1", "17.theta2"):
         rows.append(_row(name, sp.Integer(0), "sin(theta) = 0 is a factor of M_s; at alpha = "
                          "beta, theta = 0 is a cusp of PEN (the spring length vanishes), not a "
-                         "zero of M_s; compared: M_s at the printed angle (n = 0) against 0",
+                         "zero of M_s; compared: M_s at the printed angle (n = 1) against 0",
                          via=lambda v: dv["moment"].subs(theta, v.subs(n0)),
                          shown=rhs(name).subs(n0)))
     for name in ("17.theta3", "17.theta4"):
         rows.append(_row(name, dv["cos_theta3"], "cos(theta_3,4) = (alpha^2 + beta^2 - (alpha "
                          "beta/(alpha beta + gamma))^2)/(2 alpha beta): printed 1/(1 + gamma) "
                          "where alpha beta/(alpha beta + gamma) belongs; equal only for gamma = "
-                         "0 or alpha beta = 1; compared: cos of the printed angle (n = 0)",
-                         via=lambda v: sp.cos(v.subs(n0))))
+                         "0 or alpha beta = 1; compared: cos of the printed angle (n = 1)",
+                         via=lambda v: sp.cos(v.subs(n0)),
+                         corrected=(1 if name.endswith("3") else -1) * sp.acos(dv["cos_theta3"])))
     rows += [
         _row("18", dv["stiffness"], "dM_s/dtheta"),
         Definition("19", dv["stiffness"], _note("19", "B0: zeros of K (the text cites Eq. "
@@ -149,7 +150,6 @@ def evidence() -> list:
 
 def _linear_algebra(dv) -> list:
     a11, a12, a21, a22 = printed.a11, printed.a12, printed.a21, printed.a22
-    lam = sp.Symbol("lambda")
     J = sp.Matrix([[a11, a12], [a21, a22]])
     poly = sp.expand((lam * sp.eye(2) - J).det())
     p_, q_ = printed.p, printed.q
