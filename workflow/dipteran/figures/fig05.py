@@ -38,7 +38,7 @@ def run(cfg: dict, out: dict):
     frames = []
     n = len(cfg["alphas"])
     with plotting.style():
-        fig = plt.figure(figsize=(9.0, 3.3 * n))
+        fig = plt.figure(figsize=(10.0, 3.3 * n))
         for row, alpha in enumerate(cfg["alphas"]):
             p = Params(alpha, beta, gamma, kappa)
             V = lambda th, p=p: potential(th, p)
@@ -64,7 +64,7 @@ def run(cfg: dict, out: dict):
             ax.set(ylabel=r"$\omega$", ylim=(-w_max, w_max),
                    title=rf"$\alpha={alpha:g},\ \beta={beta:g}$;  separatrix levels "
                          + ", ".join(f"{H:.4g}" for H in separatrix_energies(p)))
-            ax.legend(loc="upper right", fontsize=6)
+            ax.legend(loc="center left", bbox_to_anchor=(1.02, 0.5), fontsize=6)
             plotting.panel_letter(ax, lb)
         fig.tight_layout()
         plotting.save_figure(fig, out["png"], out["svg"])

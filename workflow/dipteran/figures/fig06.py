@@ -39,16 +39,15 @@ def _surface(ax, a_s, b_s, gamma, letter):
     +-pi of theta_1, theta_2 shaded where they are centers; B1, B2 drawn on them."""
     A, B = np.meshgrid(a_s, b_s)
     with np.errstate(invalid="ignore", divide="ignore"):
-        c3 = evaluate_grid("cos_theta3", 0.0, alpha=A, beta=B, gamma=gamma)
         k1 = evaluate_grid("K1", 0.0, alpha=A, beta=B, gamma=gamma)
         k2 = evaluate_grid("K2", 0.0, alpha=A, beta=B, gamma=gamma)
-    exists = (A * B + gamma > 0) & (np.abs(c3) < 1)
-    th3 = np.where(exists, np.arccos(np.clip(c3, -1, 1)), np.nan)
-    frames = [plotting.tidy(letter, "theta3", A[exists], B[exists], th3[exists])]
+    A3, B3, th3 = _theta3_sheet(a_s, b_s, gamma, len(a_s))
+    ok = np.isfinite(th3)
+    frames = [plotting.tidy(letter, "theta3", A3[ok], B3[ok], th3[ok])]
     for sign in (1, -1):
-        ax.plot_surface(A, B, np.ma.masked_invalid(sign * th3), cmap="viridis", vmin=-np.pi,
-                        vmax=np.pi, linewidth=0, antialiased=False, rcount=len(b_s),
-                        ccount=len(a_s), rasterized=True)
+        ax.plot_surface(A3, B3, np.ma.masked_invalid(sign * th3), cmap="viridis", vmin=-np.pi,
+                        vmax=np.pi, linewidth=0, antialiased=False, rcount=A3.shape[0],
+                        ccount=A3.shape[1], rasterized=True)
     for k, levels, name in ((k1, [0.0], "theta1"), (k2, [np.pi, -np.pi], "theta2")):
         center = np.where(k > 0, 1.0, np.nan)
         for z in levels:
@@ -62,6 +61,45 @@ def _surface(ax, a_s, b_s, gamma, letter):
     ax.set_title(rf"$\gamma={gamma:g}$: $\theta_{{3,4}}$ (colour), centers $\theta_{{1,2}}$ (grey)")
     ax.view_init(elev=22, azim=-55)
     return frames
+
+
+def _exists(a, b, gamma):
+    with np.errstate(invalid="ignore", divide="ignore"):
+        c3 = evaluate_grid("cos_theta3", 0.0, alpha=a, beta=b, gamma=gamma)
+    return (a * b + gamma > 0) & (np.abs(c3) < 1), c3
+
+
+def _theta3_sheet(a_s, b_s, gamma, n):
+    """theta_3(alpha, beta) on a grid that follows its domain: for each beta the alpha interval
+    where theta_3 exists (found on a 4x finer alpha grid, its ends bisected to 1e-13) sampled
+    at n points clustered towards the ends (theta_3 rises like a square root from a
+    pitchfork), so that the sheet ends on the pitchfork curve instead of in grid steps.
+    Rows without theta_3 are NaN."""
+    fine = np.linspace(a_s[0], a_s[-1], 4 * len(a_s))
+    u = 0.5 * (1 - np.cos(np.pi * np.linspace(0, 1, n)))
+    A, B, TH = (np.full((len(b_s), n), np.nan) for _ in range(3))
+    for i, b in enumerate(b_s):
+        ok = _exists(fine, b, gamma)[0]
+        if not ok.any():
+            continue
+        idx = np.flatnonzero(ok)
+        if np.any(np.diff(idx) > 1):
+            raise ValueError(f"fig06: theta_3 exists on more than one alpha interval at "
+                             f"beta = {b:g}, gamma = {gamma:g}")
+        ends = []
+        for j, step in ((idx[0], -1), (idx[-1], 1)):
+            inside, outside = fine[j], fine[j + step] if 0 <= j + step < len(fine) else None
+            if outside is not None:
+                while abs(outside - inside) > 1e-13:
+                    mid = 0.5 * (inside + outside)
+                    inside, outside = (mid, outside) if _exists(np.array([mid]), b,
+                                                                gamma)[0][0] else (inside, mid)
+            ends.append(inside)
+        A[i] = ends[0] + (ends[1] - ends[0]) * u
+        B[i] = b
+        c3 = _exists(A[i], b, gamma)[1]
+        TH[i] = np.arccos(np.clip(c3, -1, 1))
+    return A, B, TH
 
 
 def _diagram(ax, a_d, beta, gamma, letter):

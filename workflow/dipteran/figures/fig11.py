@@ -21,7 +21,7 @@ def run(cfg: dict, out: dict):
     lins = [linearize(p) for p in sets]
     frames = []
     with plotting.style():
-        fig = plt.figure(figsize=(11.0, 7.0))
+        fig = plt.figure(figsize=(11.0, 8.2), layout="constrained")
         grid = fig.add_gridspec(2, 4)
         ax = fig.add_subplot(grid[:, :2])
         frames += _plane(ax, sets, lins, cfg["p_max"], cfg["q_range"])
@@ -30,7 +30,6 @@ def run(cfg: dict, out: dict):
             ax = fig.add_subplot(grid[k // 2, 2 + k % 2])
             frames += _portrait(ax, sets, lins, por, cfg["window"], "bcde"[k])
             plotting.panel_letter(ax, "bcde"[k])
-        fig.tight_layout()
         plotting.save_figure(fig, out["png"], out["svg"])
     return plotting.save_table(frames, out["csv"])
 
@@ -56,13 +55,13 @@ def _plane(ax, sets, lins, p_max, q_range):
                          "unstable foci": (0.45 * p_max, 0.85 * q_hi)}.items():
         ax.text(x, y, text, ha="center", va="center", fontsize=8, color="0.25")
     frames = [plotting.tidy("a", "Delta=0", p, p ** 2 / 4)]
+    marks = []          # (p, q, set) of every equilibrium; coincident ones set side by side
     for j, (prm, lin) in enumerate(zip(sets, lins)):
-        name = (rf"$\alpha={prm.alpha:g},\beta={prm.beta:g},\gamma={prm.gamma:g},"
-                rf"\kappa={prm.kappa:g},\xi={prm.xi:g}$")
+        name = f"set {j}: " + _params(prm)
         pts = [(l.trace, l.det, l) for l in lin if np.isfinite(l.det)]
-        ax.plot([x for x, _, _ in pts], [y for _, y, _ in pts], ls="none", ms=7,
-                marker=MARKERS[j % len(MARKERS)], mfc=f"C{j}", mec="k", alpha=0.85,
-                label=name, zorder=4)
+        marks += [(x, y, j) for x, y, _ in pts]
+        ax.plot([], [], ls="none", ms=7, marker=MARKERS[j % len(MARKERS)], mfc=f"C{j}",
+                mec="k", label=name)
         for x, y, l in pts:
             frames.append(plotting.tidy("a", f"set{j}:{l.equilibrium.label}:{l.kind}", [x], [y],
                                         [prm.xi]))
@@ -70,13 +69,21 @@ def _plane(ax, sets, lins, p_max, q_range):
         if prm.kappa != 1 and prm.xi == 0:
             qp = [l.equilibrium.stiffness for l in lin if np.isfinite(l.det)]
             ax.plot([0.0] * len(qp), qp, ls="none", ms=9, marker=MARKERS[j % len(MARKERS)],
-                    mfc="none", mec="C3", label="as printed, Eq. (25): " + name, zorder=5)
+                    mfc="none", mec="C3", label=f"as printed, Eq. (25): set {j}", zorder=5)
             frames.append(plotting.tidy("a", f"set{j}:as printed, Eq. (25)", [0.0] * len(qp),
                                         qp))
+    for (x, y, j), shift in zip(marks, parts.spread([(x, y) for x, y, _ in marks])):
+        parts.marker(ax, x, y, shift, ms=7, marker=MARKERS[j % len(MARKERS)], mfc=f"C{j}",
+                     mec="k", zorder=4)
     ax.set(xlim=(-p_max, p_max), ylim=(q_lo, q_hi), xlabel=r"$p=\mathrm{tr}\,J$",
            ylabel=r"$q=\det J$", title="singular points of system (10), $M_0=0$")
     ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.09), ncol=2, fontsize=6.2)
     return frames
+
+
+def _params(prm: Params) -> str:
+    return (rf"$\alpha={prm.alpha:g},\ \beta={prm.beta:g},\ \gamma={prm.gamma:g},\ "
+            rf"\kappa={prm.kappa:g},\ \xi={prm.xi:g}$")
 
 
 def _portrait(ax, sets, lins, por, window, letter):
@@ -104,9 +111,11 @@ def _portrait(ax, sets, lins, por, window, letter):
                     label=rf"$(1, \lambda_{i + 1})$, $\lambda_{i + 1}={lam.real:.3g}$")
             frames.append(plotting.tidy(letter, f"eigenvector:{lam.real!r}", th0 + s, lam.real * s))
     if frames:
-        ax.legend(loc="lower right", fontsize=6)
-    ax.set(xlim=(th[0], th[-1]), ylim=(om[0], om[-1]), xlabel=r"$\theta$", ylabel=r"$\omega$",
-           title=f"{lin.kind}: {lin.equilibrium.label}, set {por['set']}\n"
-                 rf"$p={lin.trace:.3g},\ q={lin.det:.3g}$")
+        ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.22), fontsize=6, ncol=2,
+                  title="eigenvectors", title_fontsize=6)
+    label = lin.equilibrium.label.replace("theta", r"\theta_")
+    ax.set(xlim=(th[0], th[-1]), ylim=(om[0], om[-1]), xlabel=r"$\theta$", ylabel=r"$\omega$")
+    ax.set_title(f"{lin.kind} at ${label}$\n{_params(prm)}\n"
+                 rf"$p={lin.trace:.3g},\ q={lin.det:.3g}$", fontsize=7.5)
     return frames + [plotting.tidy(letter, "field", TH, OM, np.hypot(U, V)),
                      plotting.tidy(letter, f"equilibrium:{lin.kind}", [th0], [0.0])]

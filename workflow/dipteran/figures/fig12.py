@@ -24,7 +24,7 @@ def run(cfg: dict, out: dict):
     T = np.linspace(0.0, cfg["T_end"], cfg["points"])
     frames = []
     with plotting.style():
-        fig = plt.figure(figsize=(9.0, 7.4))
+        fig = plt.figure(figsize=(9.0, 8.2))
         ax3 = fig.add_subplot(2, 2, 1, projection="3d")
         axp, axt, axw = (fig.add_subplot(2, 2, i) for i in (2, 3, 4))
         theta = np.linspace(-np.pi, np.pi, 721)
@@ -62,7 +62,7 @@ def run(cfg: dict, out: dict):
         axp.set(xlabel=r"$\theta$", ylabel=r"$\omega$", xlim=(-np.pi, np.pi),
                 ylim=(-1.6 * w_full, 1.6 * w_full))
         axp.set_xticks(*parts.THETA_TICKS)
-        axp.legend(loc="upper right", fontsize=6)
+        axp.legend(loc="upper center", bbox_to_anchor=(0.5, -0.16), fontsize=6, ncol=2)
         plotting.panel_letter(axp, "b")
         axt.set(xlabel=r"$T$", ylabel=r"$\theta$", xlim=(0, T[-1]),
                 ylim=(-1.3 * th_full, 2.1 * th_full))

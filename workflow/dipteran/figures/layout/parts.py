@@ -18,6 +18,38 @@ REGION_COLORS = {"I": "#cfe3f3", "II": "#f6dcc0", "III": "#e4d4ee", "IV": "#d3ec
                  "B1": "#555555", "B2": "#555555"}
 
 
+def spread(points, tol: float = 1e-9, edges=None) -> list[float]:
+    """Horizontal offsets, in marker diameters, for markers at `points` [(x, y)]: markers that
+    coincide (within tol) are set side by side, -(k-1)/2 ... (k-1)/2 in order, so that none
+    hides another (e.g. a degenerate center on B1 under a saddle of another curve); 0 alone.
+    At an x edge of the axes (edges = (lo, hi)) they are set inwards: 0 ... k-1 from lo,
+    0 ... -(k-1) from hi."""
+    keys = [(round(x / tol) * tol, round(y / tol) * tol) for x, y in points]
+    count = {k: keys.count(k) for k in keys}
+    seen = {}
+    out = []
+    for (x, _), k in zip(points, keys):
+        i = seen.get(k, 0)
+        seen[k] = i + 1
+        if count[k] == 1:
+            out.append(0.0)
+        elif edges is not None and abs(x - edges[0]) <= tol:
+            out.append(float(i))
+        elif edges is not None and abs(x - edges[1]) <= tol:
+            out.append(-float(i))
+        else:
+            out.append(i - (count[k] - 1) / 2)
+    return out
+
+
+def marker(ax, x: float, y: float, shift: float = 0.0, ms: float = 4.0, **kw):
+    """One marker at (x, y), moved `shift` marker diameters to the right on the page (the
+    offsets of `spread`); the data point itself is unchanged in the tables."""
+    from matplotlib.transforms import offset_copy
+    tr = offset_copy(ax.transData, fig=ax.figure, x=shift * 1.1 * ms, y=0.0, units="points")
+    return ax.plot([x], [y], ls="none", ms=ms, transform=tr, **kw)
+
+
 def grid(cfg: dict, key: str) -> np.ndarray:
     """linspace from a config range {min, max, n}; ValueError naming the key if min >= max."""
     rng = cfg[key]

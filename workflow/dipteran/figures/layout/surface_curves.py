@@ -8,8 +8,8 @@ import numpy as np
 from dipteran.pipeline import plotting
 from dipteran.core.params import Params
 from dipteran.statics.landscape import cusp_limits, equilibria
+from dipteran.figures.layout import parts
 
-MARK = {"center": dict(marker="o", mfc="k", mec="k"), "saddle": dict(marker="o", mfc="w", mec="k")}
 
 
 def _values(fn, theta, p: Params):
@@ -48,7 +48,7 @@ def draw(fn, label: str, cfg: dict, out: dict, mark_at: str):
                     if len(th_i) != len(theta_s) else z_i
             ax = fig.add_subplot(len(cfg["panels"]), 2, 2 * row + 1, projection="3d")
             ax.plot_surface(TH, AL, Z, cmap="viridis", linewidth=0, antialiased=False,
-                            rcount=len(alpha_grid), ccount=len(theta_s))
+                            rcount=len(alpha_grid), ccount=len(theta_s), rasterized=True)
             ax.set_xlabel(r"$\theta$")
             ax.set_ylabel(r"$\alpha$")
             ax.set_zlabel(label)
@@ -57,6 +57,7 @@ def draw(fn, label: str, cfg: dict, out: dict, mark_at: str):
             plotting.panel_letter(ax, la)
             frames.append(plotting.tidy(la, "surface", TH, AL, Z))
             ax = fig.add_subplot(len(cfg["panels"]), 2, 2 * row + 2)
+            marks = []                      # (theta, value, kind, color) of every equilibrium
             for j, a in enumerate(cfg["alpha_curves"]):
                 p = Params(a, beta, gamma)
                 th_c, v = _values(fn, theta, p)
@@ -65,9 +66,14 @@ def draw(fn, label: str, cfg: dict, out: dict, mark_at: str):
                 for e in equilibria(p):
                     for th_e in ([e.theta, -np.pi] if e.label == "theta2" else [e.theta]):
                         y_e = 0.0 if mark_at == "zero" else float(fn(np.array([th_e]), p)[0])
-                        ax.plot([th_e], [y_e], ls="none", ms=4, **MARK[e.kind], zorder=3)
+                        marks.append((th_e, y_e, e.kind, f"C{j}"))
                         frames.append(plotting.tidy(lb, f"alpha={a:g}:{e.kind}:{e.label}",
                                                     [th_e], [y_e]))
+            # coincident equilibria of different curves side by side, ringed in their colour
+            shifts = parts.spread([(x, y) for x, y, _, _ in marks], edges=(-np.pi, np.pi))
+            for (x, y, kind, color), shift in zip(marks, shifts):
+                style = dict(parts.MARK[kind], mec=color if shift else "k")
+                parts.marker(ax, x, y, shift, ms=4.5 if shift else 4, zorder=3, **style)
             ax.set_xlim(-np.pi, np.pi)
             ax.set_xticks(np.linspace(-np.pi, np.pi, 5),
                           [r"$-\pi$", r"$-\pi/2$", "0", r"$\pi/2$", r"$\pi$"])
