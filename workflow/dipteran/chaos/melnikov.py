@@ -137,13 +137,12 @@ def printed_ratio(key: str, values: dict, Omega_value) -> float:
     return float((R / xi_sym).subs(printed_reading(number, values)).subs(Omega, Omega_value))
 
 
-def printed_melnikov(key: str, values: dict) -> sp.Expr:
-    """The printed M(T_0) (upper sign) of Eq. (53), (58) or (63), read as PRINTED_READING of
-    its threshold equation says (the printed (58) and (63) contain no M0)."""
+def printed_melnikov(key: str, values: dict, sign: str = "plus") -> sp.Expr:
+    """The printed M(T_0) of Eq. (53), (58) or (63) (sign 'plus' | 'minus' of its +-), read
+    as PRINTED_READING of its threshold equation says (the printed (58), (63) carry no M0)."""
     mel_no, number, _ = PRINTED[key]
-    expr = printed.part(f"{mel_no}.plus").expr.rhs
-    return expr.subs(printed_reading(number, values) if number != "59"
-                     else {theta_1: sp.pi}).subs(
+    expr = printed.part(f"{mel_no}.{sign}").expr.rhs
+    return expr.subs(printed_reading(number, values)).subs(
         {s: v for s, v in values.items() if s in expr.free_symbols})
 
 

@@ -1,0 +1,9 @@
+"""Fig. 19: chaos threshold of the pendulum approximation (55), Eqs. (58)-(59); the layout of
+Fig. 17 (`fig17.draw_thresholds`), with the full model's heteroclinic threshold."""
+from dipteran.figures.fig17 import draw_thresholds
+
+SECTION = "Section 5.3: chaos (Melnikov thresholds)"
+
+
+def run(cfg: dict, out: dict):
+    return draw_thresholds("pendulum", cfg, out)
