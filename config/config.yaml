@@ -185,3 +185,49 @@ figures:
     points:
       - {alpha: 1.0, beta: 1.5, letters: [a, c], forms: [duffing, "34", "35"]}
       - {alpha: 2.5, beta: 1.0, letters: [b, d], forms: [soft_duffing, pendulum, "33"]}
+  fig17:               # Melnikov threshold of the double-well Duffing (50), Eqs. (53)-(54)
+    alpha: 1.0         # region IV (as Fig. 16): the homoclinic loops of the saddle 0
+    beta: 1.5
+    gamma: 0.0
+    kappa: 1.0
+    Omega: {min: 0.05, max: 5.0, n: 100}
+    xi: {min: 0.0, max: 0.5, n: 26}
+    M0_max: 2.0
+    xi_curves: [0.1, 0.2, 0.3, 0.4]
+    Omega_curves: [0.1, 0.2, 2.0, 5.0]
+    M0_curves: [0.2, 0.4, 0.6, 0.8]
+    exact: true        # the full model's threshold on the separatrix the approximation stands for
+  fig19:               # Melnikov threshold of the pendulum (55), Eqs. (58)-(59)
+    alpha: 2.5         # region II (as Fig. 18): center 0, heteroclinic orbits between +-pi
+    beta: 1.0
+    gamma: 0.0
+    kappa: 1.0
+    Omega: {min: 0.05, max: 5.0, n: 100}
+    xi: {min: 0.0, max: 0.5, n: 26}
+    M0_max: 2.0
+    xi_curves: [0.1, 0.2, 0.3, 0.4]
+    Omega_curves: [0.1, 0.2, 0.5, 1.0]
+    M0_curves: [0.2, 0.4, 0.6, 0.8]
+    exact: true
+  fig21:               # Melnikov threshold of the soft single-well Duffing (60), Eqs. (63)-(64)
+    alpha: 2.5         # region II (as Fig. 20)
+    beta: 1.0
+    gamma: 0.0
+    kappa: 1.0
+    Omega: {min: 0.05, max: 5.0, n: 100}
+    xi: {min: 0.0, max: 0.5, n: 26}
+    M0_max: 2.0
+    xi_curves: [0.1, 0.2, 0.3, 0.4]
+    Omega_curves: [0.1, 0.2, 2.0, 5.0]
+    M0_curves: [0.2, 0.4, 0.6, 0.8]
+    exact: true
+  ext_melnikov_exact:  # exact first-order Melnikov thresholds of the full model (10) across regions
+    kappa: 1.0
+    Omega: {min: 0.05, max: 4.0, n: 80}
+    points:            # orbit: homoclinic | heteroclinic; approximations drawn beside it
+      - {alpha: 1.0, beta: 1.5, gamma: 0.0, orbit: homoclinic, approximations: [duffing]}
+      - {alpha: 1.0, beta: 1.5, gamma: 0.3, orbit: homoclinic, approximations: [duffing]}
+      - {alpha: 0.8, beta: 1.2, gamma: 0.0, orbit: homoclinic, approximations: [duffing]}
+      - {alpha: 2.5, beta: 1.0, gamma: 0.0, orbit: heteroclinic, approximations: [pendulum, soft_duffing]}
+      - {alpha: 0.3, beta: 0.5, gamma: 0.0, orbit: heteroclinic, approximations: [pendulum]}
+      - {alpha: 1.0, beta: 1.5, gamma: 0.0, orbit: heteroclinic, approximations: []}
