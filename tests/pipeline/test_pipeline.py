@@ -1,12 +1,19 @@
-"""The whole pipeline: rebuilt from nothing in scratch copies of the repo, compared with the
-committed results/ (numbers with tolerances, images by pixel RMS), and byte-identical twice."""
+"""The whole pipeline: the session's one clean rebuild (tests/conftest.py) is byte-identical to
+the committed results/ (the report also numerically, via dipteran.pipeline.diffing); the DAG
+reruns exactly what an edit touches; an interrupted rebuild resumes and ends byte-identical to a
+clean one, with no committed file ever missing."""
 from __future__ import annotations
 
+import contextlib
 import filecmp
 import os
+import re
 import shutil
+import signal
 import subprocess
 import sys
+import threading
+import time
 from pathlib import Path
 
 import numpy as np
@@ -14,6 +21,7 @@ import pandas as pd
 import pytest
 from PIL import Image
 
+from conftest import clone_env, run_make, tracked_copy
 from dipteran.pipeline.config import load
 from dipteran.pipeline.diffing import compare_trees, load_tolerances
 
@@ -22,34 +30,9 @@ SNAKEMAKE = Path(sys.executable).with_name("snakemake")
 TOLERANCES = ROOT / "config" / "diff_tolerances.yaml"
 
 
-def _tracked_copy(dest: Path) -> Path:
-    """The repo's tracked files (results/ left out) copied to dest: a clean clone."""
-    files = subprocess.run(["git", "ls-files", "-co", "--exclude-standard"], cwd=ROOT, check=True,
-                           capture_output=True, text=True).stdout.split()
-    for rel in files:
-        if rel.startswith("results/") or not (ROOT / rel).is_file():
-            continue
-        (dest / rel).parent.mkdir(parents=True, exist_ok=True)
-        shutil.copy2(ROOT / rel, dest / rel)
-    return dest
-
-
-def _snakemake(cwd: Path, *args) -> subprocess.CompletedProcess:
-    env = {**os.environ, "PYTHONPATH": str(cwd / "workflow")}   # the copy's own library
-    return subprocess.run([str(SNAKEMAKE), *args], cwd=cwd, env=env, capture_output=True,
-                          text=True, timeout=3000)
-
-
-@pytest.fixture(scope="module")
-def rebuilds(tmp_path_factory):
-    """Two clean rebuilds of the whole pipeline, each in its own scratch clone."""
-    out = []
-    for i in range(2):
-        repo = _tracked_copy(tmp_path_factory.mktemp(f"clone{i}"))
-        run = _snakemake(repo, "--cores", "2")
-        assert run.returncode == 0, run.stderr[-4000:]
-        out.append(repo / "results")
-    return out
+def _snakemake(cwd: Path, *args, timeout=600) -> subprocess.CompletedProcess:
+    return subprocess.run([str(SNAKEMAKE), *args], cwd=cwd, env=clone_env(cwd),
+                          capture_output=True, text=True, timeout=timeout)
 
 
 def _files(tree: Path) -> list[str]:
@@ -57,21 +40,157 @@ def _files(tree: Path) -> list[str]:
                   if p.is_file() and not str(p.relative_to(tree)).startswith("logs"))
 
 
-@pytest.mark.slow
-def test_rebuild_matches_committed_results(rebuilds, tmp_path):
-    diff = compare_trees(ROOT / "results", rebuilds[0], tmp_path / "diff",
-                         load_tolerances(TOLERANCES))
+def _planned(dry: subprocess.CompletedProcess) -> set[str]:
+    """Rule names of the jobs a `snakemake -n` would run."""
+    return set(re.findall(r"^rule (\w+):", dry.stdout, re.M)) | \
+        set(re.findall(r"^localrule (\w+):", dry.stdout, re.M))
+
+
+@pytest.mark.rebuild
+def test_rebuild_is_byte_identical_to_committed_results(rebuild, tmp_path):
+    new, old = rebuild / "results", ROOT / "results"
+    assert _files(new) == _files(old)
+    different = [f for f in _files(new) if not filecmp.cmp(new / f, old / f, shallow=False)]
+    assert all(f.startswith("report/") for f in different), f"not byte-identical: {different}"
+    diff = compare_trees(old, new, tmp_path / "diff", load_tolerances(TOLERANCES))
     assert diff.compared > 0
     assert diff.ok, (tmp_path / "diff" / "summary.md").read_text()
 
 
-@pytest.mark.slow
-def test_two_clean_rebuilds_are_byte_identical(rebuilds):
-    a, b = rebuilds
-    assert _files(a) == _files(b)
-    different = [f for f in _files(a) if not filecmp.cmp(a / f, b / f, shallow=False)]
-    assert not different, f"not byte-identical between two rebuilds: {different}"
+@pytest.mark.rebuild
+def test_up_to_date_tree_plans_nothing(rebuild):
+    t0 = time.perf_counter()
+    dry = _snakemake(rebuild, "-n", "--cores", "1")
+    seconds = time.perf_counter() - t0
+    assert dry.returncode == 0, dry.stderr[-3000:]
+    assert "Nothing to be done" in dry.stdout + dry.stderr, dry.stdout[-3000:]
+    print(f"no-op snakemake -n: {seconds:.2f} s")
 
+
+@contextlib.contextmanager
+def _edited(*paths: Path):
+    """Mark files as edited (a newer mtime), then restore their times."""
+    stats = [p.stat() for p in paths]
+    later = time.time() + 5
+    for p in paths:
+        os.utime(p, (later, later))
+    try:
+        yield
+    finally:
+        for p, st in zip(paths, stats):
+            os.utime(p, ns=(st.st_atime_ns, st.st_mtime_ns))
+
+
+@pytest.mark.rebuild
+@pytest.mark.parametrize("edit, expected", [
+    ("workflow/dipteran/figures/fig13.py", {"fig13", "report", "all"}),
+    ("workflow/report/fig02.rst", {"report", "all"}),
+    ("workflow/dipteran/pipeline/report.py", {"report", "all"}),
+    ("workflow/dipteran/audit/engine.py", {"audit", "report", "all"}),
+], ids=["figure-module", "caption", "report-code", "audit-code"])
+def test_an_edit_reruns_exactly_what_uses_it(rebuild, edit, expected):
+    with _edited(rebuild / edit):
+        dry = _snakemake(rebuild, "-n", "--cores", "1")
+    assert dry.returncode == 0, dry.stderr[-3000:]
+    assert _planned(dry) == expected, dry.stdout[-3000:]
+
+
+@pytest.mark.rebuild
+def test_style_edit_reruns_every_figure(rebuild):
+    with _edited(rebuild / "workflow/dipteran/pipeline/matplotlibrc"):
+        dry = _snakemake(rebuild, "-n", "--cores", "1")
+    figures = set(load(rebuild / "config" / "config.yaml",
+                       rebuild / "config" / "schema.yaml")["figures"])
+    assert figures <= _planned(dry) and not {"audit", "derivations"} & _planned(dry)
+
+
+# --- interruption ----------------------------------------------------------------------------
+
+#: a reduced rebuild: two cheap figures on coarse grids, and the derivation document
+REDUCED = """figures:
+  fig02: {alpha_surface: {min: 0.1, max: 2.5, n: 7}, theta_points: 31}
+  fig04: {alpha_surface: {min: 0.1, max: 3.0, n: 7}, theta_points: 31}
+"""
+TARGETS = ["fig02", "fig04", "derivations"]
+
+
+def _start(repo: Path, log: Path) -> subprocess.Popen:
+    """`make` of the reduced targets in its own process group (as a terminal would run it)."""
+    return subprocess.Popen([sys.executable, "workflow/scripts/rebuild.py", "--cores", "1",
+                             *TARGETS, "--configfile", "reduced.yaml"], cwd=repo,
+                            env=clone_env(repo), stdout=log.open("w"), stderr=subprocess.STDOUT,
+                            start_new_session=True)
+
+
+def _wait_for(log: Path, text: str, proc, timeout=300):
+    t0 = time.time()
+    while text not in log.read_text():
+        assert proc.poll() is None, f"finished before {text!r}:\n{log.read_text()[-2000:]}"
+        assert time.time() - t0 < timeout, log.read_text()[-2000:]
+        time.sleep(0.05)
+
+
+class _Watcher(threading.Thread):
+    """Polls that every committed file exists, all the time (a deleted one is recorded)."""
+
+    def __init__(self, files):
+        super().__init__(daemon=True)
+        self.files, self.missing, self.stop = files, set(), threading.Event()
+
+    def run(self):
+        while not self.stop.is_set():
+            self.missing |= {str(f) for f in self.files if not f.exists()}
+            time.sleep(0.01)
+
+
+@pytest.mark.rebuild
+@pytest.mark.slow
+def test_interrupted_rebuild_resumes_byte_identical(tmp_path):
+    clean = tracked_copy(tmp_path / "clean")
+    (clean / "reduced.yaml").write_text(REDUCED)
+    run = run_make(clean, "--cores", "1", *TARGETS, "--configfile", "reduced.yaml")
+    assert run.returncode == 0, run.stderr[-3000:]
+    reference = {f: (clean / "results" / f).read_bytes() for f in _files(clean / "results")}
+    assert len(reference) == 7
+
+    repo = tracked_copy(tmp_path / "interrupted")
+    (repo / "reduced.yaml").write_text(REDUCED)
+    shutil.copytree(clean / "results", repo / "results")     # the "committed" results
+    later = time.time() + 10                                 # an edit: everything reruns
+    for module in ("figures/fig02.py", "figures/fig04.py", "pipeline/derivations.py"):
+        os.utime(repo / "workflow" / "dipteran" / module, (later, later))
+    committed = [repo / "results" / f for f in reference]
+    watcher = _Watcher(committed)
+    watcher.start()
+    log = tmp_path / "make.log"
+    interruptions = [("Building fig02", signal.SIGKILL), ("Deriving", signal.SIGINT),
+                     ("Building fig04", signal.SIGKILL)]
+    for text, sig in interruptions:
+        proc = _start(repo, log)
+        _wait_for(log, text, proc)
+        time.sleep(1.0)                                      # inside the job
+        os.killpg(proc.pid, sig)
+        proc.wait(timeout=120)
+        with contextlib.suppress(ProcessLookupError):       # what a closed terminal does
+            os.killpg(proc.pid, signal.SIGKILL)
+        time.sleep(0.5)
+        for f in committed:                                  # old or new bytes, never partial
+            assert f.read_bytes() == reference[str(f.relative_to(repo / "results"))], f
+    plain = _snakemake(repo, "-n", "--cores", "1", *TARGETS, "--configfile", "reduced.yaml")
+    assert plain.returncode != 0                             # what the user saw before
+    proc = _start(repo, log)
+    assert proc.wait(timeout=900) == 0, log.read_text()[-3000:]
+    watcher.stop.set()
+    watcher.join()
+    assert not watcher.missing, f"committed results went missing: {sorted(watcher.missing)}"
+    assert _files(repo / "results") == sorted(reference)
+    for f, data in reference.items():
+        assert (repo / "results" / f).read_bytes() == data, f
+    assert not list((repo / "results").rglob(".*.tmp*")) and not list(
+        p for p in (repo / "results").rglob(".*") if p.is_file())   # no temporary left over
+
+
+# --- the committed tree and the tools ---------------------------------------------------------
 
 def test_every_committed_figure_table_is_tidy():
     """The figure contract: results/data/NAME.csv holds the plotted numbers as (panel, series,
@@ -123,3 +242,22 @@ def test_snakemake_report(tmp_path):
     assert run.returncode == 0, run.stderr[-3000:]
     text = out.read_text(errors="replace")
     assert "fig02" in text and "fig04" in text
+
+
+@pytest.mark.parametrize("module", ["dipteran.figures.fig13", "dipteran.figures.fig05",
+                                    "dipteran.pipeline.report"])
+def test_rule_inputs_cover_what_python_loads(module):
+    """The computed import closure (workflow/scripts/_deps.py, read from the sources) against
+    an independent route: the dipteran modules Python actually loads when importing it."""
+    sys.path.insert(0, str(ROOT / "workflow" / "scripts"))
+    from _deps import import_closure
+    probe = (f"import sys, {module}; print('\\n'.join(sorted(m.__file__ for n, m in "
+             "sys.modules.items() if n.startswith('dipteran') and getattr(m, '__file__', None))))")
+    run = subprocess.run([sys.executable, "-c", probe], capture_output=True, text=True,
+                         check=True, env={**os.environ, "PYTHONPATH": str(ROOT / "workflow")})
+    loaded = {os.path.relpath(f, ROOT) for f in run.stdout.split()}
+    closure = set(import_closure(module))
+    assert loaded and loaded <= closure, sorted(loaded - closure)
+    if module.endswith("fig13"):
+        assert "workflow/dipteran/figures/fig02.py" not in closure
+        assert not any(f.endswith(".rst") for f in closure)

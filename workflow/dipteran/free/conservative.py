@@ -379,7 +379,14 @@ def _at_dps(f, x):
 
 def period(p: Params, theta0: float, omega0: float = 0.0) -> FreeOrbit:
     """The period of the free conservative motion through (theta0, omega0): `orbit`, whose
-    `.period` is T and `.kind` the orbit kind (float(result) is T)."""
+    `.period` is T and `.kind` the orbit kind (float(result) is T).  Only the conservative
+    system (xi = M0 = 0) has a free period; a damped or forced p is refused, not silently
+    treated as conservative."""
+    if isinstance(p, Params) and (p.xi > 0 or p.M0 > 0):
+        raise ValueError(f"period: p has xi = {p.xi!r}, M0 = {p.M0!r}; the free period is that "
+                         f"of the conservative orbit (xi = M0 = 0), where a damped or forced "
+                         f"motion has none; pass p.replace(xi=0.0, M0=0.0) to compute the "
+                         f"conservative orbit through the same point")
     return orbit(p, theta0, omega0)
 
 

@@ -8,6 +8,7 @@ period, the input of Lyapunov exponents.
 """
 from __future__ import annotations
 
+import os
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
 from typing import Sequence
@@ -150,11 +151,53 @@ def _times(t0, t_end, t_eval):
 
 
 def _state(y0, name="y0"):
-    y = np.asarray(y0, dtype=float)
-    if y.shape[-1:] != (2,) or not np.all(np.isfinite(y)):
+    try:
+        y = np.asarray(y0, dtype=float)
+    except (TypeError, ValueError):
+        raise ValueError(f"{name} = {y0!r}: theta0 and omega0 must be numbers; "
+                         f"{_not_numeric(y0)}") from None
+    if y.shape[-1:] != (2,):
         raise ValueError(f"{name}: must be finite (theta, omega) pairs, shape (2,) or (N, 2); "
                          f"got shape {y.shape}")
+    if not np.all(np.isfinite(y)):
+        i, j = np.argwhere(~np.isfinite(np.atleast_2d(y)))[0]
+        row = f" (row {i})" if y.ndim == 2 else ""
+        raise ValueError(f"{name}: {('theta0', 'omega0')[j]}{row} = "
+                         f"{np.atleast_2d(np.asarray(y0, dtype=object))[i, j]!r}: must be a "
+                         f"finite number")
     return y
+
+
+def _not_numeric(y0) -> str:
+    """Which entry of an initial state is not a number, by name (theta0 or omega0)."""
+    rows = [y0] if np.ndim(np.asarray(y0, dtype=object)) <= 1 else list(y0)
+    for i, row in enumerate(rows):
+        for name, v in zip(("theta0", "omega0"), row):
+            try:
+                float(v)
+            except (TypeError, ValueError):
+                where = "" if len(rows) == 1 else f" (row {i})"
+                return f"{name}{where} = {v!r} is not"
+    return "got a ragged or non-numeric sequence"
+
+
+def _memory_bytes() -> int:
+    """The machine's physical memory (an allocation beyond it cannot succeed)."""
+    try:
+        return os.sysconf("SC_PAGE_SIZE") * os.sysconf("SC_PHYS_PAGES")
+    except (ValueError, OSError, AttributeError):
+        return 2**40
+
+
+def _refuse_allocation(rows, width, what):
+    """Refuse an output of rows x width floats that cannot fit in memory, saying why."""
+    need = float(rows) * width * 8
+    have = _memory_bytes()
+    if need > have:
+        raise ValueError(f"{what}: the output would hold {rows:.3g} states x {width} values = "
+                         f"{need / 2**30:.3g} GiB, more than this machine's memory "
+                         f"({have / 2**30:.3g} GiB); pass t_eval (only the times to keep), a "
+                         f"larger dt or a shorter t_end")
 
 
 def _refuse_cusp(pars, y):
@@ -230,7 +273,7 @@ def simulate(p: Params, y0, t_end, t_eval=None, method="dop853", rtol=1e-10, ato
     _refuse_cusp(par[None], y[None])
     ys = _start(y, tangent)
     if method == "rk4":
-        grid = _rk4_grid(t0, t_end, te, tol)
+        grid = _rk4_grid(t0, t_end, te, tol, ys.size)
         out = np.empty((grid.size, ys.size))
         steps = kernels.rk4(ys, par, grid, tol, out)
         if not np.all(np.isfinite(out)):
@@ -254,10 +297,14 @@ def simulate(p: Params, y0, t_end, t_eval=None, method="dop853", rtol=1e-10, ato
                       nsteps=int(steps), method=method)
 
 
-def _rk4_grid(t0, t_end, te, dt):
-    """The points rk4 must hit: t0, then t_eval; or every equal step of size <= dt."""
+def _rk4_grid(t0, t_end, te, dt, width=2):
+    """The points rk4 must hit: t0, then t_eval; or every equal step of size <= dt (refused
+    when the states at every step, `width` values each, cannot fit in memory)."""
     if te is None:
-        n = max(1, int(np.ceil(abs(t_end - t0) / dt * (1 - 1e-12))))
+        n = max(1.0, np.ceil(abs(t_end - t0) / dt * (1 - 1e-12)))
+        _refuse_allocation(n + 1, width + 1, f"simulate(method='rk4', dt={dt!r}) over "
+                           f"[t0, t_end] = [{t0!r}, {t_end!r}] keeps every step, and")
+        n = int(n)
         return t0 + (t_end - t0) * np.arange(n + 1) / n
     return te if te[0] == t0 else np.concatenate([[t0], te])
 
@@ -310,6 +357,8 @@ def simulate_ensemble(params, y0s, t_end, t_eval=None, method="rk4", rtol=1e-10,
     te = np.array([t_end]) if te is None else te
     if method == "rk4":
         grid = te if te[0] == t0 else np.concatenate([[t0], te])
+        _refuse_allocation(n * grid.size, ys.shape[1], f"simulate_ensemble: {n} runs x "
+                           f"{grid.size} sample times")
         out = np.empty((n, grid.size, ys.shape[1]))
         steps = kernels.rk4_ensemble(ys, pars, grid, tol, out)
         out = out if te[0] == t0 else out[:, 1:]
