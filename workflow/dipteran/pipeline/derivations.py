@@ -3,6 +3,7 @@ from __future__ import annotations
 
 import sympy as sp
 
+from dipteran.chaos.melnikov import derivation_markdown
 from dipteran.core import model
 from dipteran.core.symbols import M0, kappa, xi
 
@@ -80,4 +81,5 @@ def document() -> str:
                                                  dv["characteristic_polynomial"]))
     for ev, vec in zip(dv["eigenvalues"], dv["eigenvectors"]):
         out.append(f"$$ \\lambda = {sp.latex(ev)},\\quad v = {sp.latex(vec.T)}^T $$\n")
+    out.append(derivation_markdown())          # Section 5.3 (dipteran.chaos.melnikov)
     return "".join(out)
