@@ -191,6 +191,47 @@ def separatrix_table(key: str, values: dict) -> HalfOrbit:
     return HalfOrbit(sys, mid, s0, False, [])
 
 
-__all__ = ["separatrix_table", "KEYS", "ClosedForm", "closed_form", "corrected_ratio", "fourier_lemmas",
+# -- the derivation document ----------------------------------------------------------------------
+_NAMES = {"duffing": "double-well Duffing (50)", "pendulum": "pendulum (55)",
+          "soft_duffing": "single-well soft Duffing (60)"}
+
+
+def derivation_markdown() -> str:
+    """The Section 5.3 part of derivations.md: for each approximation the corrected separatrix,
+    the residue lemmas, J, F, M(T_0) and the threshold, beside the printed threshold."""
+    eq = lambda lhs, e: f"$$ {lhs} = {sp.latex(e)} $$\n"
+    out = ["\n## Section 5.3: Melnikov thresholds (Eqs. 50-64)\n\n",
+           "Energy balance along the separatrix $(\\theta_s, \\omega_s)$ shifted by $T_0$: "
+           "$M(T_0) = \\int \\omega_s(-C\\omega_s + M_0\\sin\\Omega_0(T+T_0))\\,dT = -CJ \\pm "
+           "M_0 F(\\Omega_0)\\,\\{\\cos,\\sin\\}(\\Omega_0 T_0)$ (homoclinic, heteroclinic), "
+           "$J = \\int\\omega_s^2 dT$, $F = 2\\int_0^\\infty|\\omega_s|\\{\\sin,\\cos\\}"
+           "(\\Omega_0 T)dT$; a simple zero needs $M_0 > \\xi_0 R$, $R = 2J/F$ ($C = 2\\xi_0$). "
+           "Fourier transforms by the residue theorem ($a = \\Omega_0/\\lambda$):\n"]
+    for name, expr in fourier_lemmas().items():
+        f = {"sech": r"\operatorname{sech}u\cos au", "sech^2": r"\operatorname{sech}^2u\cos au",
+             "sech tanh": r"\operatorname{sech}u\tanh u\sin au"}[name]
+        out.append(eq(rf"\int_{{-\infty}}^{{\infty}} {f}\,du", expr))
+    for key in KEYS:
+        ap, cf = approximation(key), closed_form(key)
+        out.append(f"\n### The {_NAMES[key]}\n\n")
+        out.append(eq(r"\kappa\dot\omega", ap.force - ap.damping * sp.Symbol("omega")
+                      + M0 * sp.sin(Omega * T)))
+        out.append(f"{ap.orbit} separatrix (solves the ODE on the saddle's level, sympy):\n")
+        out.append(eq(r"\theta_s(T)", ap.separatrix))
+        out.append(eq(r"|\omega_s(T)|", cf.scale * _PROFILES[cf.profile].subs(_u, cf.rate * T)))
+        out.append(eq("J", cf.J) + eq(r"F(\Omega_0)", cf.F) + eq("M(T_0)", cf.melnikov))
+        _, number, part = PRINTED[key]
+        out.append(f"threshold, corrected (printed Eq. ({number}): "
+                   f"${sp.latex(printed.part(part).expr.rhs)}$):\n")
+        out.append(eq(r"M_{0,\mathrm{crit}}", (xi if key == "soft_duffing" else xi0) * cf.ratio))
+    out.append("\n### The full model (10)\n\nThe separatrices of (11) have no closed form; "
+               "`dipteran.melnikov_threshold` tabulates them from $|\\omega(\\theta)| = "
+               "\\sqrt{2(H_s - PEN(\\theta))/\\kappa}$ and takes $J_c = \\int c(\\theta)\\omega^2 dT$ "
+               "with the model's damping $c = C/\\xi = 2(\\alpha\\beta\\sin\\theta)^2/\\Lambda^2$ and "
+               "$F$ by quadrature, $R = J_c/|F|$ (`dipteran.chaos.melnikov_exact`).\n")
+    return "".join(out)
+
+
+__all__ = ["derivation_markdown", "separatrix_table", "KEYS", "ClosedForm", "closed_form", "corrected_ratio", "fourier_lemmas",
            "printed_ratio", "printed_melnikov", "quadrature", "Quadrature", "PRINTED",
            "PRINTED_READING"]
