@@ -27,6 +27,7 @@ _HOME = {
     "PeriodicOrbit": "dipteran.forced.shooting",
     "OrbitBranch": "dipteran.forced.shooting",
     "BifurcationPoint": "dipteran.forced.shooting",
+    "melnikov_threshold": "dipteran.chaos.melnikov_exact",
 }
 
 __all__ = list(_HOME)
