@@ -248,3 +248,19 @@ def test_hamiltonian_conserved_along_solve_ivp(case):
     assert H[0] == pytest.approx(H0, rel=1e-12, abs=1e-14)
     drift = np.max(np.abs(H - H[0])) / abs(H[0])
     assert drift <= 1e-9, drift
+
+
+def test_theta3_exists_where_the_bracket_has_a_zero_brute_force():
+    """model.derived()['theta3_exists'] against a brute-force oracle: theta_3 exists iff
+    b(theta) = alpha beta (1 - 1/sqrt(D)) + gamma changes sign on (0, pi)."""
+    import numpy as np
+
+    from dipteran.core.numeric import evaluate_grid
+    rng = np.random.default_rng(3)
+    A, B, G = rng.uniform(0.1, 3, 400), rng.uniform(0.1, 3, 400), rng.uniform(0, 1.5, 400)
+    th = np.linspace(1e-6, np.pi - 1e-6, 4001)[:, None]
+    b = A * B * (1 - 1 / np.sqrt(A**2 + B**2 - 2 * A * B * np.cos(th))) + G
+    oracle = (np.sign(b[:-1]) != np.sign(b[1:])).any(axis=0)
+    got = np.array([evaluate_grid("theta3_exists", 0.0, alpha=a, beta=bb, gamma=g) > 0
+                    for a, bb, g in zip(A, B, G)]).ravel()
+    assert (got == oracle).all()

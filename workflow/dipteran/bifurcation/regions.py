@@ -101,7 +101,7 @@ def region_map(alpha, beta, gamma: float) -> np.ndarray:
         c3 = evaluate_grid("cos_theta3", 0.0, **kw)
         k3 = evaluate_grid("K3", 0.0, **kw)
     k1 = np.where(A == B, -np.inf, k1)                   # the cusp: theta = 0 is a saddle
-    pair = (A * B + gamma > 0) & (c3 > -1) & (c3 < 1)
+    pair = evaluate_grid("theta3_exists", 0.0, **kw) > 0      # Eq. (17), derived
     ambiguous = ((np.abs(k1) < AMBIGUOUS) | (np.abs(k2) < AMBIGUOUS)
                  | (np.abs(np.abs(c3) - 1) < AMBIGUOUS) | (pair & ~(np.abs(k3) >= AMBIGUOUS)))
     out = np.empty(A.shape, dtype="<U3")

@@ -64,9 +64,11 @@ def _surface(ax, a_s, b_s, gamma, letter):
 
 
 def _exists(a, b, gamma):
+    """Where theta_3,4 exist (Eq. 17, derived) and cos(theta_3)."""
     with np.errstate(invalid="ignore", divide="ignore"):
         c3 = evaluate_grid("cos_theta3", 0.0, alpha=a, beta=b, gamma=gamma)
-    return (a * b + gamma > 0) & (np.abs(c3) < 1), c3
+        exists = evaluate_grid("theta3_exists", 0.0, alpha=a, beta=b, gamma=gamma) > 0
+    return exists, c3
 
 
 def _theta3_sheet(a_s, b_s, gamma, n):

@@ -17,8 +17,8 @@ def _values(name, A, B, gamma):
     with np.errstate(divide="ignore", invalid="ignore"):
         v = evaluate_grid(name, 0.0, alpha=A, beta=B, gamma=gamma)
         if name == "K3":
-            c3 = evaluate_grid("cos_theta3", 0.0, alpha=A, beta=B, gamma=gamma)
-            v = np.where((A * B + gamma > 0) & (np.abs(c3) < 1), v, np.nan)
+            exists = evaluate_grid("theta3_exists", 0.0, alpha=A, beta=B, gamma=gamma) > 0
+            v = np.where(exists, v, np.nan)                  # Eq. (17), derived
     return v
 
 

@@ -19,8 +19,8 @@ def frequency(name: str, alpha, beta, gamma, kappa):
     with np.errstate(divide="ignore", invalid="ignore"):
         K = evaluate_grid(name, 0.0, alpha=alpha, beta=beta, gamma=gamma)
         if name == "K3":
-            c3 = evaluate_grid("cos_theta3", 0.0, alpha=alpha, beta=beta, gamma=gamma)
-            K = np.where((alpha * beta + gamma > 0) & (np.abs(c3) < 1), K, np.nan)
+            exists = evaluate_grid("theta3_exists", 0.0, alpha=alpha, beta=beta, gamma=gamma) > 0
+            K = np.where(exists, K, np.nan)                  # Eq. (17), derived
         return np.where(K > 0, np.sqrt(K / kappa), np.nan), K
 
 

@@ -7,7 +7,7 @@ import sympy as sp
 from dipteran.core import printed
 from dipteran.free.elliptic import double_well_duffing
 from dipteran.core.params import Params
-from dipteran.core.symbols import T, theta_3
+from dipteran.core.symbols import T, omega, theta, theta_3, theta_4
 from dipteran.figures.layout.approximation import draw, printed_level, printed_orbit
 
 SECTION = "Section 5.3: chaos (approximations)"
@@ -28,7 +28,8 @@ def run(cfg: dict, out: dict):
     window = 1.45 * np.sqrt(2) * th3
     shown = [(rf"as printed, Eq. (52), $\theta_3={th3:.4g}$", th_p, om_p)]
     if p.kappa != 1.0:          # H_3 as printed (unit inertia) is not conserved: its separatrix
-        V3 = lambda x: (x**2 - th3**2) ** 2 / 4
+        H3 = printed.part("51").expr.rhs.subs(theta_4, -theta_3).subs(theta_3, th3)
+        V3 = sp.lambdify(theta, H3.subs(omega, 0), "numpy")      # printed potential of (51)
         th, om = printed_level(V3, 1.0, th3**4 / 4, np.linspace(-window, window, 801))
         shown.append(("as printed, Eq. (51), separatrix", th, om))
     title = (rf"(50): $\kappa\ddot\theta = -\theta(\theta-\theta_3)(\theta-\theta_4)$, "

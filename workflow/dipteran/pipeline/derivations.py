@@ -61,9 +61,9 @@ def document() -> str:
                _eq("b(\\theta)", dv["moment_bracket"]))
     out.append("so $\\theta_1 = 0$, $\\theta_2 = \\pi$, and $\\theta_{3,4} = \\pm\\arccos c_3$ "
                "where $b = 0$:\n" + _eq("c_3", dv["cos_theta3"]))
-    out.append("which exist iff $\\alpha\\beta + \\gamma > 0$ and $-1 < c_3 < 1$ "
-               "(the squared equation's root is a root of $b$ only when "
-               "$\\alpha\\beta/(\\alpha\\beta+\\gamma) > 0$).\n\n")
+    out.append("which exist where the spring length $L_3$ solving $b = 0$ is positive and "
+               "$c_3$ is a cosine:\n" + _eq("L_3", dv["spring_length_theta3"])
+               + "$$ " + sp.latex(dv["theta3_exists"]) + " $$\n\n")
     out.append("Stiffness (Eq. 18), $K = dM_s/d\\theta$:\n" + _eq("K", dv["stiffness"]))
     out.append("At the equilibria (Eqs. 21, 22):\n" + _eq("K_1 = K(0)", dv["K1"]) +
                _eq("K_2 = K(\\pi)", dv["K2"]) + _eq("K_{3,4} = K(\\theta_{3,4})", dv["K3"]))

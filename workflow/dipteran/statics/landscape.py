@@ -88,9 +88,8 @@ def equilibria(p: Params) -> list[Equilibrium]:
     """Every equilibrium in (-pi, pi], sorted by theta, with stiffness and kind."""
     with mpmath.workdps(DPS):
         found = [(mpmath.mpf(0), "theta1"), (mpmath.pi, "theta2")]
-        c3 = evaluate_mp("cos_theta3", 0, p)
-        if p.alpha * p.beta + p.gamma > 0 and -1 < c3 < 1:
-            th3 = mpmath.acos(c3)
+        if evaluate_mp("theta3_exists", 0, p):                 # Eq. (17), derived
+            th3 = mpmath.acos(evaluate_mp("cos_theta3", 0, p))
             # the root of the squared equation must be a root of the moment itself
             if abs(evaluate_mp("moment_bracket", th3, p)) < mpmath.mpf(10) ** (-DPS // 2):
                 found += [(th3, "theta3"), (-th3, "theta4")]
