@@ -49,7 +49,7 @@ from IPython.display import display
 
 import dipteran as D
 from dipteran.forced import duffing
-from dipteran.audit import forced as forced_audit
+from dipteran.audit import engine as audit_engine
 from dipteran.forced import harmonic_balance
 from dipteran.forced.routes import forced_response
 
@@ -172,4 +172,4 @@ print(f"Omega0 = {orb.p.Omega:.6f}: y0 = {orb.y0}, |P(y0) - y0| = {orb.residual:
 
 # %%
 with pd.option_context("display.max_colwidth", 200):
-    display(pd.DataFrame([vars(e) for e in forced_audit.audit_evidence()]))
+    display(pd.DataFrame([r.as_dict() for r in audit_engine.section_rows("forced")]))

@@ -50,7 +50,7 @@ from IPython.display import display
 import dipteran as D
 from dipteran.free import conservative
 from dipteran.free import elliptic
-from dipteran.audit import free as free_audit
+from dipteran.audit import engine as audit_engine
 from dipteran.free.printed_recipe import printed_recipe
 
 TICKS = (np.linspace(-np.pi, np.pi, 5), [r"$-\pi$", r"$-\pi/2$", "0", r"$\pi/2$", r"$\pi$"])
@@ -203,10 +203,10 @@ except ValueError as err:
 # %% [markdown]
 # ## The audit of Eqs. (32)–(43), (50)–(52), (55)–(57) and (60)–(62)
 #
-# The verdicts with their evidence, from `dipteran.audit.free` (the pipeline's audit table,
-# `results/tables/equation_audit.csv`, carries the same rows once the audit uses them).
+# The verdicts, decided by `dipteran.audit.engine` from the evidence of `dipteran.audit.free`
+# (the same rows as in the pipeline's `results/tables/equation_audit.csv`, fewer random points).
 
 # %%
-evidence = pd.DataFrame([vars(r) for r in free_audit.audit_evidence()])
+evidence = pd.DataFrame([r.as_dict() for r in audit_engine.section_rows("free")])
 with pd.option_context("display.max_colwidth", 120, "display.max_rows", 100):
     display(evidence[["equation", "verdict", "counterexample"]])

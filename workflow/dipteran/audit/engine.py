@@ -462,6 +462,14 @@ def specs() -> list[Spec]:
     return [got[n] for n in order]
 
 
+def section_rows(name: str, settings: Settings = Settings(points=40)) -> list[Row]:
+    """The decided rows of one section module (e.g. "free"), for notebooks and checks."""
+    if name not in SECTIONS:
+        raise ValueError(f"section_rows: name = {name!r}: must be one of {SECTIONS}")
+    return [decide(spec, settings)
+            for spec in importlib.import_module(f"dipteran.audit.{name}").evidence()]
+
+
 def run(settings: Settings = Settings()) -> list[Row]:
     """Every row of the audit, decided."""
     return [decide(spec, settings) for spec in specs()]
