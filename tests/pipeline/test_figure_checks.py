@@ -89,6 +89,22 @@ def test_a_curve_drawn_across_a_gap_is_found():
     assert kinds(fig) == ["line-jump"]
 
 
+def test_a_jump_entering_the_view_from_far_outside_is_found():
+    fig, ax = plt.subplots(layout="constrained")
+    x = np.r_[np.linspace(0, 0.3, 100), 5.0]      # the last segment runs off to x = 5
+    ax.plot(x, np.r_[np.zeros(100), 1.0])
+    ax.set(xlim=(0, 1), ylim=(-0.1, 1.1))
+    assert kinds(fig) == ["line-jump"]
+
+
+def test_a_sparse_tail_outside_the_view_is_not_a_jump():
+    fig, ax = plt.subplots(layout="constrained")
+    x = np.r_[np.linspace(0, 1, 100), 3.0, 9.0]   # sparse samples beyond the view
+    ax.plot(x, np.r_[np.linspace(0, 1, 100), 1.0, 1.0])
+    ax.set(xlim=(0, 1), ylim=(-0.1, 1.1))
+    assert kinds(fig) == []
+
+
 def test_a_gap_broken_by_nan_is_fine():
     fig, ax = plt.subplots(layout="constrained")
     x = np.r_[np.linspace(0, 0.3, 100), np.nan, np.linspace(0.7, 1.0, 100)]

@@ -25,9 +25,9 @@ def _params(case) -> Params:
 
 def _amplitude_panel(ax, r, case, frames, letter, zoom=None):
     name = case["name"]
-    ok = np.isfinite(r.hb1_Omega)
-    branches.draw(ax, r.hb1_Omega[ok], r.hb1_amplitude[ok], r.hb1_stable[ok], "0.55", 1.0,
-                    "1-HB of the Duffing fit")
+    # NaN where the 1-HB relation has no solution: the line breaks there, it is not joined
+    branches.draw(ax, r.hb1_Omega, r.hb1_amplitude, r.hb1_stable, "0.55", 1.0,
+                  "1-HB of the Duffing fit")
     for b in r.branches:
         nu = b.period_multiple
         branches.draw(ax, b.values, b.fundamental, b.stable, COLORS[nu], 1.6,

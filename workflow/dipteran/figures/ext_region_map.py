@@ -20,7 +20,9 @@ def run(cfg: dict, out: dict):
     nrow = -(-len(gammas) // ncol)
     frames = []
     with plotting.style():
-        fig, axes = plt.subplots(nrow, ncol, figsize=(3.6 * ncol, 3.7 * nrow), squeeze=False)
+        fig, axes = plt.subplots(nrow, ncol, figsize=(3.6 * ncol, 3.9 * nrow), squeeze=False,
+                                 layout="constrained")
+        handles = {}                    # one legend for all panels, below them
         for k, (ax, gamma) in enumerate(zip(axes.flat, gammas)):
             letter = chr(ord("a") + k)
             labels = region_map(A, B, gamma)
@@ -33,11 +35,11 @@ def run(cfg: dict, out: dict):
                     frames.append(plotting.tidy(letter, f"{name}:branch{i}", c[:, 0], c[:, 1]))
             ax.set(xlabel=r"$\alpha$", ylabel=r"$\beta$", xlim=(a[0], a[-1]), ylim=(b[0], b[-1]),
                    aspect="equal", title=rf"$\gamma={gamma:g}$")
-            if ax.get_legend_handles_labels()[0]:
-                ax.legend(loc="upper left", fontsize=6.5, framealpha=0.9)
+            handles.update(zip(*ax.get_legend_handles_labels()[::-1]))
             plotting.panel_letter(ax, letter)
         for ax in list(axes.flat)[len(gammas):]:
             ax.set_visible(False)
-        fig.tight_layout()
+        fig.legend(list(handles.values()), list(handles), loc="outside lower center",
+                   ncol=len(handles), fontsize=7)
         plotting.save_figure(fig, out["png"], out["svg"])
     return plotting.save_table(frames, out["csv"])

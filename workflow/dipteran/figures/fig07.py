@@ -8,6 +8,8 @@ from dipteran.statics.landscape import equilibria, stiffness
 from dipteran.figures.layout import parts
 
 SECTION = "Section 4: bifurcation"
+#: how strongly the surface's theta grid is clustered at 0 (spacing there ~ 1/3 of uniform)
+CLUSTER = 3.0
 
 
 def run(cfg: dict, out: dict):
@@ -16,7 +18,9 @@ def run(cfg: dict, out: dict):
         raise ValueError(f"fig07 K_clip = {list(clip)}: need K_clip[0] < 0 < K_clip[1]")
     # an even number of points never holds theta = 0, where K is undefined if alpha = beta
     theta = np.linspace(-np.pi, np.pi, 2 * (cfg["theta_points"] // 2))
-    theta_s = np.linspace(-np.pi, np.pi, 2 * (cfg["theta_surface_points"] // 2))
+    # the surface grid is clustered towards theta = 0, where K dives to -inf near alpha = beta
+    u = np.linspace(-1.0, 1.0, 2 * (cfg["theta_surface_points"] // 2))
+    theta_s = np.pi * np.sinh(CLUSTER * u) / np.sinh(CLUSTER)
     a_s = parts.grid(cfg, "alpha_surface")
     frames = []
     with plotting.style():
@@ -28,7 +32,7 @@ def run(cfg: dict, out: dict):
             ax = fig.add_subplot(len(cfg["panels"]), 2, 2 * row + 1, projection="3d")
             parts.surface(ax, TH, A, Z, (r"$\theta$", r"$\alpha$", r"$K$"), clip=clip)
             ax.set_xticks(*parts.THETA_TICKS)
-            ax.set_title(rf"$\beta={beta:g},\ \gamma={gamma:g}$ ($K$ clipped to "
+            ax.set_title(rf"$\beta={beta:g},\ \gamma={gamma:g}$ ($K$ shown within "
                          rf"[{clip[0]:g}, {clip[1]:g}])")
             plotting.panel_letter(ax, la)
             frames.append(plotting.tidy(la, "surface", TH, A, Z))

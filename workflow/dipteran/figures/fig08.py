@@ -40,6 +40,7 @@ def run(cfg: dict, out: dict):
         ax.set_title(rf"$B_0$: $K(\theta,\alpha,\gamma)=0$,  $\beta={beta:g}$ (level curves)")
         plotting.panel_letter(ax, "a")
         ax = fig.add_subplot(1, 2, 2)
+        on_sets = set()                 # the bifurcation sets the stars lie on
         for j, gamma in enumerate(cfg["gamma_curves"]):
             curves = zero_stiffness_curves(beta, gamma, th_c, a_c)
             for i, c in enumerate(curves):
@@ -49,6 +50,7 @@ def run(cfg: dict, out: dict):
                                             c[:, 1]))
             # where a branch crosses theta = 0 or pi the equilibrium there is a pitchfork
             for pf in pitchforks(Params(float(a_c[0]), beta, gamma), "alpha", a_c[0], a_c[-1]):
+                on_sets.add(pf.set)
                 for th in ([pf.theta, -pf.theta] if pf.theta else [0.0]):
                     ax.plot([th], [pf.value], marker="*", ms=9, mfc=f"C{j}", mec="k",
                             ls="none", zorder=4)
@@ -57,7 +59,8 @@ def run(cfg: dict, out: dict):
         ax.plot([0.0], [beta], marker="o", ms=6, mfc="w", mec="k", ls="none", zorder=5,
                 label=rf"$(0,\beta)$: $K$ undefined")
         ax.plot([], [], marker="*", ms=8, mfc="0.7", mec="k", ls="none",
-                label=r"pitchfork ($B_1$, $B_2$)")
+                label="pitchfork (on " + ", ".join(f"${x[0]}_{x[1:]}$" for x in sorted(on_sets))
+                + ")")
         parts.theta_axis(ax, "x")
         ax.set(ylabel=r"$\alpha$", ylim=(a_c[0], a_c[-1]),
                title=rf"$K(\theta,\alpha)=0$ at $\beta={beta:g}$, every branch")

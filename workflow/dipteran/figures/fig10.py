@@ -28,14 +28,24 @@ def run(cfg: dict, out: dict):
             ax = fig.add_subplot(2, 2, j + 1, projection="3d")
             with np.errstate(divide="ignore", invalid="ignore"):
                 G = evaluate_grid(f"gamma_{name}", 0.0, alpha=A, beta=B)
-            G = np.where(G >= g_lo, G, np.nan)       # B1 rises without bound at alpha = beta:
-            parts.surface(ax, A, B, G, (r"$\alpha$", r"$\beta$", r"$\gamma$"), view=(25, -120),
-                          clip=(g_lo, g_hi))           # held flat at the top of the window
-            ax.set_zlim(g_lo, g_hi)
+            # B1 rises without bound at alpha = beta: shown within the window, cells above
+            # are left out; the B2 dome is low (gamma <= alpha beta/(alpha+beta) - alpha beta):
+            # its own z range, so that it is not flattened by the window of B1
+            top = g_hi if name == "B1" else min(g_hi, 1.15 * float(np.nanmax(G)))
+            if name == "B1":          # two sheets on their own domains: clean edges at the window
+                for A1, B1, G1 in _b1_sheets(a_s, b_s, g_lo, g_hi):
+                    parts.surface(ax, A1, B1, G1, (r"$\alpha$", r"$\beta$", r"$\gamma$"),
+                                  view=(25, -120), clip=(g_lo - 1e-9, g_hi + 1e-9))
+            else:
+                parts.surface(ax, A, B, G, (r"$\alpha$", r"$\beta$", r"$\gamma$"),
+                              view=(25, -120), clip=(g_lo, top))
+            ax.set_zlim(g_lo, top)
+            ax.zaxis.set_rotate_label(False)        # an upright gamma (rotated it reads lambda)
+            ax.set_zlabel(r"$\gamma$", rotation=0, fontsize=12)
             frames.append(plotting.tidy("ab"[j], name, A, B, G))
             if name == "B2":          # printed: alpha beta - alpha beta/(alpha + beta) - gamma
                 Gp = _printed_gamma_B2(A, B)
-                Gp = np.where((Gp >= g_lo) & (Gp <= g_hi), Gp, np.nan)
+                Gp = np.where((Gp >= g_lo) & (Gp <= top), Gp, np.nan)
                 step = max(1, len(a_s) // 20)
                 ax.plot_wireframe(A[::step, ::step], B[::step, ::step],
                                   np.ma.masked_invalid(Gp[::step, ::step]), color="C3",
@@ -53,6 +63,40 @@ def run(cfg: dict, out: dict):
         fig.tight_layout()
         plotting.save_figure(fig, out["png"], out["svg"])
     return plotting.save_table(frames, out["csv"])
+
+
+def _b1_sheets(a_s, b_s, g_lo, g_hi):
+    """B1 as two sheets, alpha < beta and alpha > beta, each sampled for every beta on the
+    alpha interval where g_lo <= gamma_B1 <= g_hi (gamma_B1 rises monotonically towards the
+    cusp alpha = beta on both sides; the ends found by brentq), so that the sheets end on the
+    window's edges instead of in grid steps.  Rows where a sheet is empty are NaN."""
+    from scipy.optimize import brentq
+
+    g = lambda a, b: float(evaluate_grid("gamma_B1", 0.0, alpha=np.array([a]), beta=b)[0])
+    n = len(a_s)
+    u = np.linspace(0.0, 1.0, n)
+    out = []
+    for side in (-1, 1):
+        A, B, G = (np.full((len(b_s), n), np.nan) for _ in range(3))
+        for i, b in enumerate(b_s):
+            cusp = b + side * 1e-7 * max(b, 1.0)     # gamma ~ b^2/1e-7 there, far above
+            edge = a_s[0] if side < 0 else a_s[-1]
+            if (edge - b) * side <= 0:
+                continue
+            ends = []
+            for level in (g_lo, g_hi):
+                f = lambda a: g(a, b) - level
+                if f(edge) >= 0:            # already above the level at the domain edge
+                    ends.append(edge)
+                else:
+                    ends.append(brentq(f, edge, cusp, xtol=1e-14))
+            if ends[0] == ends[1]:          # the whole side lies above the window
+                continue
+            A[i] = ends[0] + (ends[1] - ends[0]) * u
+            B[i] = b
+            G[i] = evaluate_grid("gamma_B1", 0.0, alpha=A[i], beta=b)
+        out.append((A, B, G))
+    return out
 
 
 def _printed_gamma_B2(A, B):

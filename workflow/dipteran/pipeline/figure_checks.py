@@ -140,8 +140,11 @@ def _jumps(ax) -> list[Problem]:
                               np.asarray(line.get_ydata(), float)])
         if np.isfinite(xy).all(axis=1).sum() < JUMP_MIN_POINTS:
             continue
-        # per segment, in axes units; a segment touching a NaN is a break, not a segment
-        frac = np.abs(np.diff(to_axes.transform(line.get_transform().transform(xy)), axis=0))
+        # per segment, in axes units, the part inside the axes (what is drawn; a segment far
+        # outside the view is not seen); a segment touching a NaN is a break, not a segment
+        ax_xy = to_axes.transform(line.get_transform().transform(xy))
+        frac = np.abs(np.diff(_clip_to_unit_box(ax_xy[:-1], ax_xy[1:]), axis=1))[:, 0, :] \
+            if len(ax_xy) > 1 else np.empty((0, 2))
         frac[~np.isfinite(frac).all(axis=1)] = 0.0
         length = np.hypot(frac[:, 0], frac[:, 1])
         median = np.median(length[length > 0]) if np.any(length > 0) else 0.0
@@ -153,6 +156,25 @@ def _jumps(ax) -> list[Problem]:
                                f"{np.max(frac[i]):.2f} of the axes, {length[i] / median:.0f}x "
                                f"its median segment"))
     return out
+
+
+def _clip_to_unit_box(p0, p1):
+    """Segments p0 -> p1 (n x 2, axes coordinates) clipped to the unit box (Liang-Barsky);
+    returns an n x 2 x 2 array of (start, end); a segment outside the box becomes a point."""
+    d = p1 - p0
+    t0, t1 = np.zeros(len(p0)), np.ones(len(p0))
+    with np.errstate(divide="ignore", invalid="ignore"):
+        for k in (0, 1):
+            for edge, sign in ((0.0, -1.0), (1.0, 1.0)):
+                q = sign * (edge - p0[:, k])          # distance to the edge, inward positive
+                r = q / (sign * d[:, k])
+                parallel = d[:, k] == 0
+                entering = (sign * d[:, k]) < 0
+                t0 = np.where(~parallel & entering, np.maximum(t0, r), t0)
+                t1 = np.where(~parallel & ~entering, np.minimum(t1, r), t1)
+                t1 = np.where(parallel & (q < 0), -1.0, t1)      # parallel and outside
+    t1 = np.maximum(t1, t0)                                       # empty: a point
+    return np.stack([p0 + t0[:, None] * d, p0 + t1[:, None] * d], axis=1)
 
 
 def _drawn_texts(fig):

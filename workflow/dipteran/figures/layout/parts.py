@@ -72,20 +72,25 @@ def theta_axis(ax, axis: str = "x", lim=(-np.pi, np.pi)):
 
 
 def surface(ax, X, Y, Z, labels, clip=None, cmap="viridis", view=(28, -60), diagonal=False):
-    """A 3D surface; NaN cells are left out; values outside clip = (lo, hi) are held at the
-    clip level (drawn flat, the caption says so). labels: (x, y, z) axis labels. Rasterized
+    """A 3D surface; NaN cells are left out, and so are values outside clip = (lo, hi) (set to
+    NaN: a clipped value is not drawn, rather than drawn flat at the clip level as a false
+    floor or ceiling). labels: (x, y, z) axis labels. Rasterized
     in the SVG (a vector surface of thousands of facets is megabytes and no sharper).
     diagonal: draw each grid cell as two triangles split along its (i, j)-(i+1, j+1) diagonal,
     so that a crease along the grid diagonal (the cusp alpha = beta) stays sharp."""
     Zp = np.array(Z, float)
+    Zp[~np.isfinite(Zp)] = np.nan
     if clip is not None:
-        Zp = np.clip(Zp, *clip)
+        with np.errstate(invalid="ignore"):
+            Zp[(Zp < clip[0]) | (Zp > clip[1])] = np.nan
     if diagonal:
         ny, nx = Zp.shape
         k = np.arange(ny * nx).reshape(ny, nx)
         a, b, c, d = k[:-1, :-1].ravel(), k[:-1, 1:].ravel(), k[1:, :-1].ravel(), k[1:, 1:].ravel()
         tri = Triangulation(np.ravel(X), np.ravel(Y), np.r_[np.c_[a, b, d], np.c_[a, d, c]])
-        ax.plot_trisurf(tri, Zp.ravel(), cmap=cmap, linewidth=0, antialiased=False,
+        z = Zp.ravel()
+        tri.set_mask(~np.isfinite(z[tri.triangles]).all(axis=1))     # cells with a NaN: out
+        ax.plot_trisurf(tri, np.nan_to_num(z), cmap=cmap, linewidth=0, antialiased=False,
                         rasterized=True)
     else:
         ax.plot_surface(X, Y, np.ma.masked_invalid(Zp), cmap=cmap, linewidth=0,
