@@ -10,22 +10,36 @@ from conftest import rebuild_root
 from dipteran.pipeline import config
 
 
-def Dsq(th, al, be):
-    return (al - be) ** 2 + 4 * al * be * np.sin(th / 2) ** 2
+# every geometry oracle takes `lib`: numpy (default, arrays), math (floats) or mpmath
+# (working precision), so that no test types the geometry again
+
+def Dsq(th, al, be, lib=np):
+    """(spring length / l)^2 = alpha^2 + beta^2 - 2 alpha beta cos(theta), without the
+    cancellation near theta = 0 when alpha ~ beta."""
+    return (al - be) ** 2 + 4 * al * be * lib.sin(th / 2) ** 2
 
 
-def PEN(th, al, be, ga):
-    return (np.sqrt(Dsq(th, al, be)) - 1) ** 2 / 2 + ga * (1 - np.cos(th))
+def PEN(th, al, be, ga, lib=np):
+    return (lib.sqrt(Dsq(th, al, be, lib)) - 1) ** 2 / 2 + ga * (1 - lib.cos(th))
 
 
-def M(th, al, be, ga):
-    return np.sin(th) * (al * be * (1 - 1 / np.sqrt(Dsq(th, al, be))) + ga)
+def M(th, al, be, ga, lib=np):
+    """dPEN/dtheta by hand."""
+    return lib.sin(th) * (al * be * (1 - 1 / lib.sqrt(Dsq(th, al, be, lib))) + ga)
 
 
 @np.errstate(divide="ignore", invalid="ignore")     # the cusp alpha = beta at theta = 0
-def K(th, al, be, ga):
-    d = Dsq(th, al, be)
-    return np.cos(th) * (al * be * (1 - 1 / np.sqrt(d)) + ga) + (al * be * np.sin(th)) ** 2 / d ** 1.5
+def K(th, al, be, ga, lib=np):
+    """dM/dtheta by hand."""
+    d = Dsq(th, al, be, lib)
+    return (lib.cos(th) * (al * be * (1 - 1 / lib.sqrt(d)) + ga)
+            + (al * be * lib.sin(th)) ** 2 / d ** 1.5)
+
+
+def damping(th, al, be, xi, lib=np):
+    """The damping coefficient of system (10): 2 xi (alpha beta sin theta)^2 / D (the
+    spring-length rate squared, per theta-dot squared)."""
+    return 2 * xi * (al * be * lib.sin(th)) ** 2 / Dsq(th, al, be, lib)
 
 
 def theta3(al, be, ga=0.0):

@@ -1,7 +1,7 @@
 """Linearisation of the damped system (10) at its equilibria, and the p-q classification.
 
-Oracles: the right-hand side of (10) typed here from the geometry (damping 2 xi (alpha beta
-sin)^2 / D, moment as in test_statics), differentiated by central differences at 40 digits;
+Oracles: the right-hand side of (10) from the hand-typed geometry of tests/oracles.py (damping
+2 xi (alpha beta sin)^2 / D, moment M), differentiated by central differences at 40 digits;
 and the kind of a singular point read from the eigenvalues of a matrix (numpy), not from p, q.
 """
 import cmath
@@ -13,15 +13,13 @@ import pytest
 
 import dipteran as D
 from dipteran.bifurcation.stability import KINDS, classify, linearize
+from oracles import M, damping
 
 DPS = 40
 
 
 def rhs_mp(th, om, al, be, ga, ka, xi):
-    d = (al - be) ** 2 + 4 * al * be * mpmath.sin(th / 2) ** 2
-    moment = mpmath.sin(th) * (al * be * (1 - 1 / mpmath.sqrt(d)) + ga)
-    damping = 2 * xi * (al * be * mpmath.sin(th)) ** 2 / d
-    return om, (-damping * om - moment) / ka
+    return om, (-damping(th, al, be, xi, mpmath) * om - M(th, al, be, ga, mpmath)) / ka
 
 
 def jacobian_fd(th, al, be, ga, ka, xi):
@@ -116,8 +114,20 @@ def test_cusp_and_forcing():
         linearize(D.Params(1.0, 1.5, M0=0.1))
 
 
-def test_eigenvalues_are_the_roots_of_the_characteristic_polynomial():
-    for lin in linearize(D.Params(1.0, 1.5, 0.2, 1.3, 0.4)):
+@pytest.mark.parametrize("s", SETS, ids=str)
+def test_eigenvalues_are_the_roots_of_the_finite_difference_characteristic_polynomial(s):
+    """Each eigenvalue solves lambda^2 - p lambda + q = 0 with p, q of the finite-difference
+    Jacobian (an independent route, not the library's own trace and determinant); their sum
+    is p and their product q."""
+    for lin in linearize(D.Params(*s)):
+        if lin.equilibrium.cusp:
+            continue
+        th = mpmath.pi if lin.equilibrium.label == "theta2" else lin.equilibrium.theta
+        J = jacobian_fd(th, *s)
+        p, q = J[0][0] + J[1][1], J[0][0] * J[1][1] - J[0][1] * J[1][0]
+        scale = 1 + abs(p) + abs(q)
         for lam in lin.eigenvalues:
-            assert abs(lam * lam - lin.trace * lam + lin.det) < 1e-12
-        assert cmath.isclose(lin.eigenvalues[0] + lin.eigenvalues[1], lin.trace, abs_tol=1e-12)
+            assert abs(lam * lam - p * lam + q) < 1e-9 * scale, (lin, p, q)
+        l1, l2 = lin.eigenvalues
+        assert cmath.isclose(l1 + l2, p, abs_tol=1e-9 * scale)
+        assert cmath.isclose(l1 * l2, q, abs_tol=1e-9 * scale)

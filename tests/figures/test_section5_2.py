@@ -1,29 +1,20 @@
-"""Fig. 15 and ext_forced_response built from the committed config into a scratch folder: the
+"""Fig. 15 and ext_forced_response from the session's one rebuild (tests/oracles.py build): the
 tables are tidy, fig15's numbers satisfy the amplitude relation typed here (the oracle), and
 the config blocks reject bad values naming the key."""
 import copy
 
 import numpy as np
-import pandas as pd
 import pytest
 import yaml
 
-from dipteran import figures
-
+from oracles import build
 from dipteran.pipeline import config
 from dipteran.pipeline.config import ConfigError
 
 
 @pytest.fixture(scope="module")
 def built(tmp_path_factory):
-    cfg = config.load("config/config.yaml", "config/schema.yaml")["figures"]
-    out = {}
-    for name in ("fig15", "ext_forced_response"):
-        paths = {k: tmp_path_factory.mktemp(name) / f"{name}.{k}" for k in ("png", "svg", "csv")}
-        figures.run(name, cfg[name], paths)
-        assert all(paths[k].stat().st_size > 0 for k in paths)
-        out[name] = (cfg[name], pd.read_csv(paths["csv"]))
-    return out
+    return build(["fig15", "ext_forced_response"], tmp_path_factory)
 
 
 def F(A, s, xi, eps, kappa=1.0, B=1.0):
