@@ -134,3 +134,26 @@ def test_missing_orbits_raise_naming_orbit_and_region():
         melnikov_threshold(Params(1.0, 1.5), 1.0, "loop")
     with pytest.raises(ValueError, match="Omega"):
         melnikov(Params(1.0, 1.5), [0.0])
+
+
+def test_audit_verdict_of_54_flips_when_the_printed_threshold_is_corrected(monkeypatch):
+    # the engine decides; the printed R_1 replaced by the corrected form (theta_1 for theta_3)
+    # must turn "disagrees" into "agrees"
+    import sympy as sp
+
+    from dipteran.audit import chaos as audit_chaos
+    from dipteran.audit import engine
+    from dipteran.core import printed
+    from dipteran.core.symbols import Omega, kappa, theta_1, xi0
+
+    def verdict():
+        spec = next(s for s in audit_chaos._threshold_rows("duffing") if s.equation == "54.R1")
+        return engine.decide(spec, engine.Settings(points=20)).verdict
+
+    assert verdict() == engine.DISAGREES
+    old = printed.part("54.R1")
+    fixed = (4 * sp.sqrt(2) * theta_1**3 * xi0 * sp.cosh(sp.pi * Omega * sp.sqrt(kappa)
+                                                         / (2 * theta_1)) / (3 * sp.pi * kappa * Omega))
+    monkeypatch.setitem(printed._PARTS, "54.R1",
+                        printed.Part(old.name, sp.Eq(old.expr.lhs, fixed), old.note))
+    assert verdict() == engine.AGREES

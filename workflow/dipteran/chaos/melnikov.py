@@ -134,7 +134,9 @@ def printed_ratio(key: str, values: dict, Omega_value) -> float:
     _, number, part = PRINTED[key]
     R = printed.part(part).expr.rhs
     xi_sym = xi0
-    return float((R / xi_sym).subs(printed_reading(number, values)).subs(Omega, Omega_value))
+    R = (R / xi_sym).subs(printed_reading(number, values))
+    return float(R.subs({s: v for s, v in values.items() if s in R.free_symbols})
+                 .subs(Omega, Omega_value))
 
 
 def printed_melnikov(key: str, values: dict, sign: str = "plus") -> sp.Expr:
