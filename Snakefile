@@ -10,6 +10,7 @@ include: "workflow/rules/derive.smk"
 include: "workflow/rules/figures.smk"
 include: "workflow/rules/free.smk"
 include: "workflow/rules/report.smk"
+include: "workflow/rules/manifest.smk"
 
 
 rule all:
@@ -20,3 +21,4 @@ rule all:
         figure_outputs(FIGURES),
         ELLIPTIC_TABLE,
         REPORT,
+        MANIFEST,
