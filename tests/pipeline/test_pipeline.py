@@ -163,12 +163,15 @@ def test_interrupted_rebuild_resumes_byte_identical(tmp_path):
     watcher = _Watcher(committed)
     watcher.start()
     log = tmp_path / "make.log"
-    interruptions = [("Building fig02", signal.SIGKILL), ("Deriving", signal.SIGINT),
-                     ("Building fig04", signal.SIGKILL)]
-    for text, sig in interruptions:
+    # (what to wait for in the run's log, seconds after it, signal): inside the first job,
+    # kill -9 and Ctrl-C; during start-up (the codegen check, the parse); between two jobs
+    interruptions = [("\nJob ", 1.0, signal.SIGKILL), ("\nJob ", 1.0, signal.SIGINT),
+                     (None, 0.5, signal.SIGKILL), ("Finished jobid", 0.0, signal.SIGKILL)]
+    for text, delay, sig in interruptions:
         proc = _start(repo, log)
-        _wait_for(log, text, proc)
-        time.sleep(1.0)                                      # inside the job
+        if text:
+            _wait_for(log, text, proc)
+        time.sleep(delay)
         os.killpg(proc.pid, sig)
         proc.wait(timeout=120)
         with contextlib.suppress(ProcessLookupError):       # what a closed terminal does
