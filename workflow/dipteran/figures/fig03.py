@@ -10,6 +10,8 @@ SECTION = "Section 3: statics"
 QUANTITIES = (("PEN1", r"$PEN_1 = PEN(0)$"), ("PEN2", r"$PEN_2 = PEN(\pm\pi)$"))
 #: PEN_1 wide and pale under PEN_2, so that both show where they coincide
 CURVE_STYLE = (dict(color="C0", linewidth=3.0, alpha=0.55), dict(color="C1", linewidth=1.2))
+#: (elevation, azimuth) looking down the ridge alpha = beta of PEN_1 from the origin's side
+RIDGE_VIEW = (38, -135)
 
 
 def run(cfg: dict, out: dict):
@@ -23,8 +25,10 @@ def run(cfg: dict, out: dict):
         for j, (name, label) in enumerate(QUANTITIES):
             ax = fig.add_subplot(2, 2, j + 1, projection="3d")
             Z = evaluate_grid(name, 0.0, alpha=A, beta=B, gamma=gamma)
+            # PEN_1: the cusp crease alpha = beta kept sharp, and seen along its length so
+            # that the ridge hides neither flank
             parts.surface(ax, A, B, Z, (r"$\alpha$", r"$\beta$", label),
-                          diagonal=name == "PEN1")   # the cusp crease alpha = beta
+                          diagonal=name == "PEN1", view=RIDGE_VIEW if name == "PEN1" else (28, -60))
             ax.set_title(rf"{label},  $\gamma={gamma:g}$")
             letter = "ab"[j]
             plotting.panel_letter(ax, letter)

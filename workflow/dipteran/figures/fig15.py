@@ -41,10 +41,10 @@ def _sheets(cfg, eps):
     each sheet starts where it enters the box (s = 0 for the lower, s = s_max for the upper)."""
     kappa, B, s_max, A_max = cfg["kappa"], cfg["B"], cfg["s_max"], cfg["A_max"]
     xis = np.linspace(cfg["xi"]["min"], cfg["xi"]["max"], cfg["xi"]["n"])
-    t = np.sin(0.5 * np.pi * np.linspace(0, 1, cfg["A_points"]))
+    n = cfg["A_points"]
     out = {}
     for k, sheet in enumerate(SHEETS):
-        S, A = np.full((len(xis), len(t)), np.nan), np.full((len(xis), len(t)), np.nan)
+        S, A = np.full((len(xis), n), np.nan), np.full((len(xis), n), np.nan)
         for i, xi in enumerate(xis):
             edge = duffing.amplitudes(s_max, xi, eps, kappa, B)
             top = _peak(xi, eps, kappa, B, A_max, edge[0] if len(edge) else 1e-3)
@@ -53,13 +53,48 @@ def _sheets(cfg, eps):
             start = edge[0] if len(edge) else 1e-3
             if start >= top:
                 continue
-            A[i] = start + (top - start) * t
+            A[i] = _row(start, top, xi, eps, kappa, B, k, n)
             S[i] = duffing.frequencies(A[i], xi, eps, kappa, B)[k]
             S[i, 0] = 0.0 if sheet == "lower" else s_max      # the edge, exactly
         S = np.where(S <= s_max, S, np.nan)
         XI = np.broadcast_to(xis[:, None], S.shape)
         out[sheet] = (S, XI, np.where(np.isfinite(S), A, np.nan))
     return out
+
+
+def _row(start, top, xi, eps, kappa, B, k, n, dense=2001):
+    """n amplitudes from start to top for sheet k at one xi, with this sheet's folds (the
+    extrema of s_k(A), where its stability changes) at the same indices n/2 and 3n/4 in every
+    row, so that the stability boundary runs along grid lines instead of in steps; a row
+    without folds puts both at its steepest point (where the folds are born), clustered at
+    the peak (sine spacing)."""
+    a = np.linspace(start, top, dense)
+    s_k = duffing.frequencies(a, xi, eps, kappa, B)[k]
+    ds = np.diff(s_k)
+    ok = np.isfinite(ds)
+    turns = np.flatnonzero(ok[1:] & ok[:-1] & (np.sign(ds[1:]) != np.sign(ds[:-1]))) + 1
+    if len(turns) >= 2:
+        f1, f2 = a[turns[0]], a[turns[-1]]
+    else:
+        slope = np.where(ok, np.abs(ds), np.inf)
+        f1 = f2 = a[int(np.argmin(slope[1:-1])) + 1] if ok.sum() > 2 else 0.5 * (start + top)
+    n1, n2 = n // 2, n // 4
+    n3 = n - n1 - n2
+    last = np.sin(0.5 * np.pi * np.linspace(0, 1, n3 + 1))[1:]
+    return np.r_[np.linspace(start, f1, n1, endpoint=False),
+                 np.linspace(f1, f2, n2, endpoint=False), f2 + (top - f2) * last]
+
+
+def _face_stable(A, XI, eps, cfg, k):
+    """Stability at the center of each grid cell (i, j)-(i+1, j+1) of sheet k, stored at
+    (i, j) (plot_surface colours a face by that corner); NaN cells count as stable (not
+    drawn)."""
+    Am = 0.25 * (A[:-1, :-1] + A[1:, :-1] + A[:-1, 1:] + A[1:, 1:])
+    Xm = 0.5 * (XI[:-1, :-1] + XI[1:, :-1])
+    Sm = duffing.frequencies(Am, Xm, eps, cfg["kappa"], cfg["B"])[k]
+    st = np.ones(A.shape, bool)
+    st[:-1, :-1] = duffing.stable(Am, Sm, Xm, eps, cfg["kappa"]) | ~np.isfinite(Sm)
+    return st
 
 
 def _multivalued(cfg, eps, n=121):
@@ -99,11 +134,13 @@ def run(cfg: dict, out: dict):
             la, lb = letters[j], letters[j + len(eps_list)]
             # -- (a-d): the surfaces -----------------------------------------------------
             ax = fig.add_subplot(2, len(eps_list), j + 1, projection="3d")
-            for sheet, (S, XI, A) in _sheets(cfg, eps).items():
+            for k, (sheet, (S, XI, A)) in enumerate(_sheets(cfg, eps).items()):
                 st = duffing.stable(A, S, XI, eps, kappa) | ~np.isfinite(S)   # NaN: not drawn
-                colors = np.where(st[..., None], cmap(norm(np.nan_to_num(A))), UNSTABLE_GREY)
+                colors = np.where(_face_stable(A, XI, eps, cfg, k)[..., None],
+                                  cmap(norm(np.nan_to_num(A))), UNSTABLE_GREY)
                 ax.plot_surface(S, XI, A, facecolors=colors, shade=False, linewidth=0,
-                                antialiased=False, rcount=S.shape[0], ccount=S.shape[1])
+                                antialiased=False, rcount=S.shape[0], ccount=S.shape[1],
+                                rasterized=True)
                 ok = np.isfinite(S)
                 frames.append(plotting.tidy(la, f"surface:{sheet}", S[ok], XI[ok], A[ok]))
                 bad = ok & ~st
