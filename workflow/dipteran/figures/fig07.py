@@ -21,7 +21,10 @@ def run(cfg: dict, out: dict):
     # the surface grid is clustered towards theta = 0, where K dives to -inf near alpha = beta
     u = np.linspace(-1.0, 1.0, 2 * (cfg["theta_surface_points"] // 2))
     theta_s = np.pi * np.sinh(CLUSTER * u) / np.sinh(CLUSTER)
+    # ... and its alpha grid towards alpha = beta (K(0) ~ -alpha beta/|alpha - beta| there)
     a_s = parts.grid(cfg, "alpha_surface")
+    near = beta + np.r_[-1, 1][:, None] * np.geomspace(2e-3, 0.3, 16)
+    a_s = np.union1d(a_s, near[(near > a_s[0]) & (near < a_s[-1])])
     frames = []
     with plotting.style():
         fig = plt.figure(figsize=(9.0, 3.7 * len(cfg["panels"])))
