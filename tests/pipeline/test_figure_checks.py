@@ -134,3 +134,18 @@ def test_a_legend_on_a_filled_background_field_is_fine():
     ax.plot([0.9, 0.95], [0.1, 0.12], label="a point far from the legend")
     ax.legend(loc="upper left")
     assert kinds(fig) == []
+
+
+def test_save_figure_refuses_a_broken_figure_and_names_it(tmp_path):
+    from dipteran.pipeline import plotting
+    from dipteran.pipeline.figure_checks import FigureLayoutError
+    fig, (a, b) = plt.subplots(1, 2, layout="constrained")
+    a.plot([0, 1], [0, 1])
+    b.set_title("nothing here")
+    png, svg = tmp_path / "figXX.png", tmp_path / "figXX.svg"
+    with pytest.raises(FigureLayoutError, match=r"(?s)figure figXX: 1 layout problem.*empty-axes"):
+        plotting.save_figure(fig, png, svg)
+    assert not png.exists() and not svg.exists()
+    fig = clean_figure()
+    plotting.save_figure(fig, png, svg)
+    assert png.stat().st_size > 0 and svg.stat().st_size > 0

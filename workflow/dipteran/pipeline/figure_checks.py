@@ -30,6 +30,10 @@ JUMP_MIN_POINTS = 10
 PIXEL_SLACK = 1.0
 
 
+class FigureLayoutError(ValueError):
+    """A figure failed the layout checks (raised by plotting.save_figure)."""
+
+
 @dataclass(frozen=True)
 class Problem:
     kind: str       # legend-over-data | text-overlap | outside-canvas | empty-axes | line-jump

@@ -11,6 +11,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 
+from dipteran.pipeline import figure_checks  # noqa: E402
 from dipteran.pipeline.io import atomic_write, write_text  # noqa: E402,F401  (re-exported)
 
 RC_FILE = Path(__file__).with_name("matplotlibrc")
@@ -38,7 +39,16 @@ def panel_letter(ax, letter: str):
 
 
 def save_figure(fig, png: Path, svg: Path):
-    """Save PNG and SVG with deterministic bytes (no timestamps, fixed SVG hash salt)."""
+    """Check the figure's layout (dipteran.pipeline.figure_checks: legend over data, text
+    over text, outside the canvas, empty axes, line jumps) and save PNG and SVG with
+    deterministic bytes (no timestamps, fixed SVG hash salt).  A figure with a layout problem
+    is not saved: FigureLayoutError names the figure and each problem."""
+    problems = figure_checks.check(fig)
+    if problems:
+        plt.close(fig)
+        raise figure_checks.FigureLayoutError(
+            f"figure {Path(png).stem}: {len(problems)} layout problem(s):\n"
+            + "\n".join(f"  {p}" for p in problems))
     atomic_write(png, lambda f: fig.savefig(f, format="png", metadata={"Software": None}))
     atomic_write(svg, lambda f: fig.savefig(f, format="svg", metadata={"Date": None, "Creator": None}))
     plt.close(fig)
