@@ -20,6 +20,12 @@ from melnikov_oracle import melnikov_ratio  # noqa: E402
 FIGS = ["fig17", "fig19", "fig21", "ext_melnikov_exact"]
 
 
+def _near(r, x0):
+    """(x, y) of the row whose x is closest to x0."""
+    i = int(np.argmin(np.abs(r.x.to_numpy() - x0)))
+    return float(r.x.iloc[i]), float(r.y.iloc[i])
+
+
 @pytest.fixture(scope="module")
 def built(tmp_path_factory):
     return build(FIGS, tmp_path_factory)
@@ -82,8 +88,8 @@ def test_exact_threshold_against_scipy_quadrature_oracle(built, name, orbit):
     cfg, t = built[name]
     p = Params(cfg["alpha"], cfg["beta"], cfg["gamma"], cfg["kappa"])
     r = rows(t, "R", "exact")
-    y = float(r[np.isclose(r.x, 0.5)].y.iloc[0])
-    assert math.isclose(y, melnikov_ratio(p, 0.5, orbit), rel_tol=1e-5)
+    x, y = _near(r, 0.5)
+    assert math.isclose(y, melnikov_ratio(p, x, orbit), rel_tol=1e-5)
 
 
 def test_ext_forcing_integral_changes_sign_near_omega_2_at_the_prototype(built):
@@ -102,5 +108,5 @@ def test_ext_exact_points_against_scipy_quadrature_oracle(built):
         p = Params(pt["alpha"], pt["beta"], pt["gamma"], cfg["kappa"])
         name = f"{pt['orbit']}:alpha={p.alpha:g},beta={p.beta:g},gamma={p.gamma:g}"
         r = rows(t, "ab"[pt["orbit"] == "heteroclinic"], f"exact:{name}")
-        y = float(r[np.isclose(r.x, 0.5)].y.iloc[0])
-        assert math.isclose(y, melnikov_ratio(p, 0.5, pt["orbit"]), rel_tol=1e-5)
+        x, y = _near(r, 0.5)
+        assert math.isclose(y, melnikov_ratio(p, x, pt["orbit"]), rel_tol=1e-5)

@@ -11,7 +11,7 @@ import numpy as np
 
 from dipteran.chaos.melnikov_exact import melnikov
 from dipteran.core.params import Params
-from dipteran.figures.fig17 import ratios
+from dipteran.figures.fig17 import legend_below, ratios, shown
 from dipteran.pipeline import plotting
 
 SECTION = "Section 5.3: chaos (Melnikov thresholds)"
@@ -19,23 +19,24 @@ APPROX_STYLE = dict(linestyle="-.", linewidth=1.0)
 
 
 def run(cfg: dict, out: dict):
-    Om = np.linspace(cfg["Omega"]["min"], cfg["Omega"]["max"], cfg["Omega"]["n"])
+    Om = np.geomspace(cfg["Omega"]["min"], cfg["Omega"]["max"], cfg["Omega"]["n"])
+    top = 1e3
     frames = []
     with plotting.style():
-        fig, axes = plt.subplots(1, 3, figsize=(13.5, 4.4))
+        fig, axes = plt.subplots(1, 3, figsize=(13.5, 6.0))
         for j, pt in enumerate(cfg["points"]):
             p = Params(pt["alpha"], pt["beta"], pt["gamma"], cfg["kappa"])
             name = f"{pt['orbit']}:alpha={p.alpha:g},beta={p.beta:g},gamma={p.gamma:g}"
             mel = melnikov(p, Om, pt["orbit"])
             ax = axes[0 if pt["orbit"] == "homoclinic" else 1]
             lbl = rf"$\alpha={p.alpha:g},\beta={p.beta:g},\gamma={p.gamma:g}$"
-            ax.semilogy(Om, mel.ratio, color=f"C{j}", label=lbl + " exact")
+            ax.semilogy(Om, shown(mel.ratio, top), color=f"C{j}", label=lbl + " exact")
             frames.append(plotting.tidy("ab"[ax is axes[1]], f"exact:{name}",
                                         Om, mel.ratio))
             for key in pt["approximations"]:
                 R, _ = ratios(key, p, Om, False)
-                ax.semilogy(Om, R["corrected"], color=f"C{j}", **APPROX_STYLE)
-                ax.semilogy(Om, R["printed"], color=f"C{j}", **plotting.PRINTED_STYLE)
+                ax.semilogy(Om, shown(R["corrected"], top), color=f"C{j}", **APPROX_STYLE)
+                ax.semilogy(Om, shown(R["printed"], top), color=f"C{j}", **plotting.PRINTED_STYLE)
                 for s in ("corrected", "printed"):
                     frames.append(plotting.tidy("ab"[ax is axes[1]], f"{s}:{key}:{name}", Om,
                                                 R[s]))
@@ -50,14 +51,14 @@ def run(cfg: dict, out: dict):
             ax.plot([], [], "k", **plotting.PRINTED_STYLE, label="as printed, Eq. (54)/(59)/(64)")
             ax.set_xlabel(r"$\Omega_0$")
             ax.set_ylabel(r"$R = M_{0,\mathrm{crit}}/\xi$")
-            ax.set_ylim(1e-2, 1e3)
+            ax.set_ylim(1e-2, top)
             ax.set_title(title, fontsize=9)
-            ax.legend(fontsize=6.5, loc="best")
+            legend_below(ax, ncol=2)
         axes[2].axhline(0.0, color="k", linewidth=0.6)
         axes[2].set_xlabel(r"$\Omega_0$")
         axes[2].set_ylabel(r"$F(\Omega_0) = 2\int_0^\infty |\omega_s| \,\{\sin,\cos\}(\Omega_0 T)\,dT$")
         axes[2].set_title("forcing integral (its zeros: R infinite)", fontsize=9)
-        axes[2].legend(fontsize=6.5)
+        legend_below(axes[2], ncol=2)
         for ax, letter in zip(axes, "abc"):
             plotting.panel_letter(ax, letter)
         fig.tight_layout()

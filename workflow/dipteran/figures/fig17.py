@@ -32,26 +32,59 @@ def ratios(key: str, p: Params, Om: np.ndarray, exact: bool):
     return out, vals
 
 
-def _span(r: dict) -> np.ndarray:
-    return np.linspace(r["min"], r["max"], r["n"])
+def exact_curve(p: Params, Om: np.ndarray, orbit: str, step: float = 0.1, passes: int = 8):
+    """(Omega, R) of the full model on Om, refined by bisection where log R changes by more
+    than `step` between neighbours (near a zero of F, a pole of R)."""
+    grid, R = Om, melnikov(p, Om, orbit).ratio
+    for _ in range(passes):
+        with np.errstate(divide="ignore", invalid="ignore"):
+            steep = np.flatnonzero(np.abs(np.diff(np.log(R))) > step)
+        if not len(steep):
+            break
+        mid = (grid[steep] + grid[steep + 1]) / 2
+        grid = np.concatenate([grid, mid])
+        R = np.concatenate([R, melnikov(p, mid, orbit).ratio])
+        order = np.argsort(grid)
+        grid, R = grid[order], R[order]
+    return grid, R
+
+
+def _span(r: dict, geometric: bool = False) -> np.ndarray:
+    """The grid of a {min, max, n} block (geometric: denser where R ~ 1/Omega_0 is steep)."""
+    return (np.geomspace if geometric else np.linspace)(r["min"], r["max"], r["n"])
+
+
+def shown(y, top):
+    """y with the points above the axis (and their segments) left out of the drawing."""
+    y = np.asarray(y, dtype=float)
+    return np.where(y > top, np.nan, y)
+
+
+def legend_below(ax, ncol=4):
+    """The legend under the axes, off the data."""
+    ax.legend(fontsize=7, ncol=ncol, loc="upper center", bbox_to_anchor=(0.5, -0.16),
+              frameon=False)
 
 
 def draw_thresholds(key: str, cfg: dict, out: dict):
     p = Params(cfg["alpha"], cfg["beta"], cfg["gamma"], cfg["kappa"])
-    Om, xis = _span(cfg["Omega"]), _span(cfg["xi"])
-    R, vals = ratios(key, p, Om, cfg["exact"])
+    Om, xis = _span(cfg["Omega"], geometric=True), _span(cfg["xi"])
+    R, vals = ratios(key, p, Om, False)
+    grid = {s: Om for s in R}
+    if cfg["exact"]:
+        grid["exact"], R["exact"] = exact_curve(p, Om, A.ORBIT[key])
     number = M.PRINTED[key][1]
     label = {"corrected": "corrected", "printed": f"as printed, Eq. ({number})",
              "exact": f"exact, full model ({A.ORBIT[key]})"}
     style = {"corrected": dict(linestyle="-"), "printed": plotting.PRINTED_STYLE,
              "exact": EXACT_STYLE}
     top = cfg["M0_max"]
-    frames = [plotting.tidy("R", s, Om, R[s]) for s in R]
+    frames = [plotting.tidy("R", s, grid[s], R[s]) for s in R]
     with plotting.style():
-        fig = plt.figure(figsize=(10.0, 8.0))
+        fig = plt.figure(figsize=(10.5, 10.5))
         ax = fig.add_subplot(2, 2, 1, projection="3d")
         W, X = np.meshgrid(Om, xis)
-        for s, cmap in (("corrected", "viridis"), ("printed", None)):
+        for s, cmap in (("corrected", "viridis"), ("printed", None)):     # on the Omega grid
             Z = np.clip(X * R[s][None, :], 0, top)
             if cmap:
                 ax.plot_surface(W, X, Z, cmap=cmap, linewidth=0, antialiased=False,
@@ -68,12 +101,13 @@ def draw_thresholds(key: str, cfg: dict, out: dict):
         ax.view_init(elev=25, azim=-125)
         plotting.panel_letter(ax, "a")
         R_at = ratios(key, p, np.array(cfg["Omega_curves"], dtype=float), cfg["exact"])[0]
-        panels = [("b", cfg["xi_curves"], r"\xi_0", Om), ("c", cfg["Omega_curves"], r"\Omega_0", xis),
-                  ("d", cfg["M0_curves"], "M_0", Om)]
-        for i, (letter, family, sym, x) in enumerate(panels):
+        panels = [("b", cfg["xi_curves"], r"\xi_0"), ("c", cfg["Omega_curves"], r"\Omega_0"),
+                  ("d", cfg["M0_curves"], "M_0")]
+        for i, (letter, family, sym) in enumerate(panels):
             ax = fig.add_subplot(2, 2, i + 2)
             for j, v in enumerate(family):
                 for s in R:
+                    x = grid[s] if letter != "c" else xis
                     if letter == "b":
                         y = v * R[s]
                     elif letter == "c":
@@ -81,7 +115,8 @@ def draw_thresholds(key: str, cfg: dict, out: dict):
                     else:
                         with np.errstate(divide="ignore"):
                             y = v / R[s]
-                    ax.plot(x, y, color=f"C{j}", **style[s],
+                    ax.plot(x, shown(y, cfg["xi"]["max"] if letter == "d" else top),
+                            color=f"C{j}", **style[s],
                             label=rf"${sym}={v:g}$" if s == "corrected" else None)
                     frames.append(plotting.tidy(letter, f"{s}:{v:g}", x, y))
             for s in R:          # the line styles, once, in black
@@ -93,7 +128,7 @@ def draw_thresholds(key: str, cfg: dict, out: dict):
                 ax.set_ylim(0, top)
                 ax.set_ylabel(r"$M_0$ at threshold")
             ax.set_xlabel(r"$\xi_0$" if letter == "c" else r"$\Omega_0$")
-            ax.legend(fontsize=7, ncol=2, loc="best")
+            legend_below(ax, ncol=3)
             plotting.panel_letter(ax, letter)
         coef = ", ".join(f"{sp.latex(k)}={float(v):.4g}" for k, v in vals.items())
         fig.suptitle(rf"Eq. ({A.EQUATION[key]}) at $\alpha={p.alpha:g},\ \beta={p.beta:g},\ "
