@@ -3,6 +3,7 @@
 # `make test`      : every test; the pipeline is rebuilt ONCE into a scratch clone and the figure
 #                    tests read that rebuild (tests/conftest.py).
 # `make test-fast` : every test that does not need the rebuild.
+# `make test-cluster`: the Slurm scale-out tests (tests/cluster; they skip where Slurm is absent).
 PY      ?= python3
 VENV    := .venv
 BIN     := $(VENV)/bin
@@ -10,7 +11,7 @@ UV_VER  := 0.13.14
 CORES   ?= all
 PYTEST  := $(BIN)/python -m pytest -n 2 --dist loadfile -ra
 
-.PHONY: all env rebuild test test-fast bench clean-env
+.PHONY: all env rebuild test test-fast test-cluster bench clean-env
 all: rebuild
 
 env: $(VENV)/.synced
@@ -26,10 +27,13 @@ rebuild: env
 	$(BIN)/python workflow/scripts/rebuild.py --cores $(CORES)
 
 test: env
-	$(PYTEST)
+	$(PYTEST) -m "not cluster"
 
 test-fast: env
-	$(PYTEST) -m "not rebuild"
+	$(PYTEST) -m "not rebuild and not cluster"
+
+test-cluster: env
+	$(PYTEST) -m cluster
 
 bench: env
 	$(BIN)/python workflow/scripts/bench.py
