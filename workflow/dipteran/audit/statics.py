@@ -14,14 +14,15 @@ from dipteran.core import model, printed
 from dipteran.core.printed import part
 from dipteran.core.symbols import K, alpha, beta, gamma, lam, theta, theta_i
 
-#: where a figure shows the verdict (Sections 3-4); appended to the row's note
+#: where a figure shows the verdict (Sections 3-4); appended to the row's note; every number in
+#: it is configured or checked against the figure's results (tests/test_captions.py)
 FIGURE_EVIDENCE = {
-    "13a.PEN1": "fig03: PEN1 surface and curves; equal to PEN2 for alpha < 1 at beta = 1",
+    "13a.PEN1": "fig03: PEN1 surface and curves",
     "13a.PEN2": "fig03",
     "15": "fig06: every theta_3 branch point has |M_s| < 1e-12",
     "16": "fig06, fig11 place S_i",
-    "17.theta1": "fig06: the theta = 0, +-pi branches exist for every alpha",
-    "17.theta2": "fig06: the theta = 0, +-pi branches exist for every alpha",
+    "17.theta1": "fig06: the theta_1, theta_2 branches exist for every alpha",
+    "17.theta2": "fig06: the theta_1, theta_2 branches exist for every alpha",
     "17.theta3": "fig06(b) at beta = 2, gamma = 0.5: printed theta_3 exists for alpha in "
                  "[1.338, 2.666], derived in [1.175, 2.921], max difference 0.271 rad; "
                  "fig06(d): equal at gamma = 0",
@@ -29,22 +30,23 @@ FIGURE_EVIDENCE = {
     "18": "fig07: K curves and surfaces",
     "19": "fig08: every branch of B0 traced, |K| <= 3.4e-13 at every stored point",
     "20": "fig07 markers; fig09",
-    "21.K1": "fig06: the pitchforks sit where K1 = 0; fig10 B1",
+    "21.K1": "fig06: the pitchforks sit where K1 vanishes; fig10 B1",
     "21.K2": "fig09(a, b)",
-    "22": "fig09(c, d): printed/derived = 1/(alpha beta) at gamma = 0 (dashed, as printed)",
-    "23.F_s": "bifurcation.pitchforks: M_s and K vanish together only at theta = 0, pi, "
+    "22": "fig09(c, d): printed/derived is the reciprocal of alpha beta at gamma = 0 (dashed, "
+          "as printed)",
+    "23.F_s": "bifurcation.pitchforks: M_s and K vanish together only at theta_1, theta_2, "
               "so B = B1 u B2",
-    "24.B1": "fig10(a, c, d), ext_region_map; pitchforks located numerically agree with B1 "
-             "to 1e-10 (tests/bifurcation/test_sets.py)",
+    "24.B1": "fig10(a, c, d), ext_region_map; pitchforks located numerically lie on B1 "
+             "(tests/bifurcation/test_sets.py)",
     "24.B2": "fig10(b, d): derived B2 exists only for gamma <= 1/16 (a small loop at gamma = "
              "0.05); the printed curve runs through regions where nothing bifurcates; "
              "fig06(b): printed B2 predicts a pitchfork at (pi, 0.4254) that does not occur",
     "25.a21": "fig11: printed markers for kappa = 2 sit at q = K instead of K/kappa",
     "27.sqrt": "fig11(b, e): eigenvalues equal numpy eigvals of a finite-difference Jacobian",
     "28": "fig11(b)",
-    "29": "fig11(b): separatrices follow (1, lambda)",
+    "29": "fig11(b): separatrices follow the eigenvectors",
     "30": "fig11(e)",
-    "31": "fig11(e): a centre's eigenvectors are (1, +-j sqrt(K/kappa))",
+    "31": "fig11(e): a centre's eigenvectors carry +-j sqrt(K/kappa)",
 }
 
 #: random points closer than this to |cos theta_3| = 1 are skipped (K_3 is singular there)

@@ -1,0 +1,355 @@
+"""Every number in a caption (workflow/report/NAME.rst) and in the audit's figure notes
+(dipteran.audit.statics.FIGURE_EVIDENCE) is a configured value or is checked here against the
+figure's table (results/data/NAME.csv) or the audit.
+
+The mechanism, for every figure (present and future):
+  * a number that is a value of the figure's config block (figures.NAME, any depth) is
+    explained by the config;
+  * equation, figure, section and panel references, and text inside ``code`` are not numbers;
+  * every other number must have an entry in CHECKS[NAME][literal] (FIGURE_EVIDENCE: in
+    NOTE_CHECKS[row][literal]): (function of the results, relation).  relation "=" means the
+    computed value, rounded as the literal is written, is the literal; "<=" means the computed
+    value does not exceed it (a stated bound).  The function reads the committed results
+    through `Results` (csv(name), audit()) and may use the hand-typed oracles of tests/oracles.py.
+  * BACKLOG[NAME] lists the numbers not yet checked, literally: the test fails when a caption
+    gains a number that is neither explained nor in the backlog, and when a backlog entry is no
+    longer in the caption (so the backlog only shrinks).  A new figure starts with an empty
+    backlog.
+"""
+import math
+import re
+from functools import lru_cache
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import pytest
+import yaml
+
+from dipteran.audit.statics import FIGURE_EVIDENCE
+from dipteran.bifurcation import sets
+from oracles import K, M
+
+ROOT = Path(__file__).resolve().parents[1]
+CAPTIONS = ROOT / "workflow" / "report"
+RESULTS = ROOT / "results"
+
+_SUP = str.maketrans("⁻⁰¹²³⁴⁵⁶⁷⁸⁹", "-0123456789")
+#: a number: 0.125, −1.79, 3.4·10⁻¹³, 10⁻¹², 1e-12, 1/16
+NUMBER = re.compile(r"(?<![\w.⁰¹²³⁴⁵⁶⁷⁸⁹⁻·/])[−-]?(?:\d+(?:\.\d+)?(?:·10[⁻⁰¹²³⁴⁵⁶⁷⁸⁹]+|e-?\d+)?"
+                    r"|10[⁻⁰¹²³⁴⁵⁶⁷⁸⁹]+)(?:/\d+)?(?!\.?\d|[\w⁰¹²³⁴⁵⁶⁷⁸⁹⁻·])")
+#: references and code, removed before numbers are read
+NOT_NUMBERS = [r"``[^`]*``", r"`[^`]*`", r"Eqs?\.\s*\([^)]*\)(?:\s*(?:[–-]|and|,)\s*\([^)]*\))*",
+               r"\(\d+[a-z]?\)(?:\s*[–-]\s*\(\d+[a-z]?\))?", r"Figs?\.\s*\d+(?:\s*[–-]\s*\d+)?",
+               r"Sec(?:tion|\.)s?\s*[\d.]+", r"Table\s*\d+", r"\b(?:fig|ext_)\w*",
+               r"tests/\S+"]
+
+
+def value_of(literal: str) -> float:
+    s = literal.replace("−", "-").translate(_SUP)
+    if "/" in s:
+        a, b = s.split("/")
+        return float(a) / float(b) if float(b) else float(a)
+    if "·10" in s:
+        mant, exp = s.split("·10")
+        return float(mant) * 10.0 ** int(exp)
+    if s.startswith("10") and len(s) > 2 and s[2] == "-":
+        return 10.0 ** int(s[2:])
+    return float(s)
+
+
+def half_unit(literal: str) -> float:
+    """Half a unit in the last written digit (the rounding the literal claims)."""
+    s = literal.replace("−", "-").translate(_SUP)
+    if "/" in s:
+        return 1e-12
+    mant, exp = (s.split("·10") + ["0"])[:2] if "·10" in s else (s.split("e") + ["0"])[:2]
+    if s.startswith("10") and "·" not in s and len(s) > 2 and s[2] == "-":
+        return 0.05 * value_of(literal)
+    decimals = len(mant.split(".")[1]) if "." in mant else 0
+    return 0.5 * 10.0 ** (-decimals) * 10.0 ** int(exp)
+
+
+def numbers(text: str) -> list[str]:
+    for pattern in NOT_NUMBERS:
+        text = re.sub(pattern, " ", text)
+    return [m.group() for m in NUMBER.finditer(text)]
+
+
+def _flat(x):
+    if isinstance(x, dict):
+        for v in x.values():
+            yield from _flat(v)
+    elif isinstance(x, list):
+        for v in x:
+            yield from _flat(v)
+    elif isinstance(x, (int, float)) and not isinstance(x, bool):
+        yield float(x)
+
+
+@lru_cache(maxsize=1)
+def config_figures() -> dict:
+    return yaml.safe_load((ROOT / "config" / "config.yaml").read_text())["figures"]
+
+
+def configured(name: str, literal: str) -> bool:
+    v = value_of(literal)
+    return any(math.isclose(v, c, rel_tol=0, abs_tol=half_unit(literal))
+               for c in _flat(config_figures().get(name, {})))
+
+
+class Results:
+    """The committed results a check reads."""
+
+    @staticmethod
+    @lru_cache(maxsize=None)
+    def csv(name: str) -> pd.DataFrame:
+        return pd.read_csv(RESULTS / "data" / f"{name}.csv")
+
+    @staticmethod
+    @lru_cache(maxsize=1)
+    def audit() -> pd.DataFrame:
+        return pd.read_csv(RESULTS / "tables" / "equation_audit.csv").set_index("equation")
+
+
+R = Results
+
+
+def series(name, panel, label):
+    t = R.csv(name)
+    return t[(t.panel == panel) & (t.series == label)].dropna(subset=["x", "y"]).sort_values("x")
+
+
+def pitchforks(name, panel, what="x"):
+    t = R.csv(name)
+    return t[(t.panel == panel) & t.series.str.startswith("pitchfork")].sort_values("x")[what]
+
+
+def fig06_printed_theta3(what):
+    pr = series("fig06", "b", "as printed, Eq. (17) theta3")
+    dv = series("fig06", "b", "theta3:center")
+    return {"lo": pr.x.min(), "hi": pr.x.max(), "top": pr.y.max(), "top_derived": dv.y.max(),
+            "diff": np.max(np.abs(np.interp(pr.x, dv.x, dv.y) - pr.y))}[what]
+
+
+def fig06_gamma0_difference():
+    pr = series("fig06", "d", "as printed, Eq. (17) theta3")
+    dv = series("fig06", "d", "theta3:center")
+    both = pr.merge(dv, on="x")
+    return np.max(np.abs(both.y_x - both.y_y))
+
+
+def fig06_branch_moment():
+    beta = config_figures()["fig06"]["beta_diagram"]
+    worst = 0.0
+    for panel in config_figures()["fig06"]["panels"]:
+        r = series("fig06", panel["letters"][1], "theta3:center")
+        worst = max(worst, np.max(np.abs(M(r.y, r.x, beta, panel["gamma"]))))
+    return worst
+
+
+def fig08_max_K():
+    t = R.csv("fig08")
+    b = t[t.series.str.contains("branch")]
+    ga = np.where(b.panel == "a", b.z, b.series.str.extract(r"gamma=([-\d.e]+):", expand=False)
+                  .astype(float))
+    return np.max(np.abs(K(b.x.to_numpy(), b.y.to_numpy(), config_figures()["fig08"]["beta"], ga)))
+
+
+def fig10_B2_top():
+    b2 = R.csv("fig10")
+    b2 = b2[(b2.panel == "b") & (b2.series == "B2")]
+    return b2.z.max()
+
+
+def fig10_B2_top_at(what):
+    b2 = R.csv("fig10")
+    b2 = b2[(b2.panel == "b") & (b2.series == "B2")]
+    return b2.loc[b2.z.idxmax(), what]
+
+
+def fig10_polish():
+    t = R.csv("fig10")
+    worst = 0.0
+    for p in ("c", "d"):
+        ga = config_figures()["fig10"]["plane_gammas"][0 if p == "c" else 1]
+        b = t[(t.panel == p) & t.series.str.startswith("B1:")].dropna(subset=["x", "y"])
+        worst = max(worst, np.max(np.abs(K(0.0, b.x.to_numpy(), b.y.to_numpy(), ga))))
+    return worst
+
+
+def fig10_printed_B2_on_the_diagonal():
+    """Where the printed B2 curve of (d) crosses alpha = beta (linear between stored points)."""
+    t = R.csv("fig10")
+    r = t[(t.panel == "d") & t.series.str.startswith("as printed")]
+    x, y = r.x.to_numpy(), r.y.to_numpy()
+    d = x - y
+    i = next(k for k in range(len(d) - 1) if np.isfinite(d[k] + d[k + 1]) and d[k] * d[k + 1] <= 0)
+    w = d[i] / (d[i] - d[i + 1])
+    return x[i] + w * (x[i + 1] - x[i])
+
+
+#: caption numbers checked against the results: figure -> literal -> (value(), relation)
+CHECKS = {
+    "fig02": {"0.125": (lambda: series("fig02", "b", "alpha=0.5:center:theta1").y.iloc[0], "=")},
+    "fig06": {
+        "1": (lambda: pitchforks("fig06", "d").iloc[0], "="),
+        "3": (lambda: pitchforks("fig06", "d").iloc[1], "="),
+        "18": (lambda: pitchforks("fig06", "d", "z").iloc[1], "="),
+        "1.17539": (lambda: pitchforks("fig06", "b").iloc[0], "="),
+        "2.92116": (lambda: pitchforks("fig06", "b").iloc[1], "="),
+        "4.93": (lambda: pitchforks("fig06", "b", "z").iloc[0], "="),
+        "21.8": (lambda: pitchforks("fig06", "b", "z").iloc[1], "="),
+        "1/16": (fig10_B2_top, "<="),
+        "50": (lambda: sets.DPS, "="),
+        "1.2·10⁻¹⁵": (fig06_gamma0_difference, "="),
+        "1.338": (lambda: fig06_printed_theta3("lo"), "="),
+        "2.666": (lambda: fig06_printed_theta3("hi"), "="),
+        "1.175": (lambda: pitchforks("fig06", "b").iloc[0], "="),
+        "2.921": (lambda: pitchforks("fig06", "b").iloc[1], "="),
+        "0.340": (lambda: fig06_printed_theta3("top"), "="),
+        "0.455": (lambda: fig06_printed_theta3("top_derived"), "="),
+        "0.271": (lambda: fig06_printed_theta3("diff"), "="),
+        "0.4254": (lambda: series("fig06", "b", "as printed, Eq. (24) B2").x.iloc[0], "="),
+    },
+    "fig08": {"10⁻¹²": (fig08_max_K, "<=")},
+    "fig10": {
+        "1/16": (fig10_B2_top, "<="),
+        "10⁻¹²": (fig10_polish, "<="),
+        "0.585": (lambda: fig10_printed_B2_on_the_diagonal(), "="),
+    },
+}
+def fig06_theta1_branch():
+    return series("fig06", "b", "theta1:center").y.abs().max()
+
+
+def fig06_K_at_pitchforks():
+    cfg = config_figures()["fig06"]
+    worst = 0.0
+    for panel in cfg["panels"]:
+        pf = pitchforks("fig06", panel["letters"][1])
+        worst = max(worst, np.max(np.abs(K(0.0, pf.to_numpy(), cfg["beta_diagram"],
+                                           panel["gamma"]))))
+    return worst
+
+
+#: numbers of the audit's figure notes (FIGURE_EVIDENCE): row -> literal -> (value(), relation)
+NOTE_CHECKS = {
+    "15": {"1e-12": (fig06_branch_moment, "<=")},
+    "17.theta1": {}, "17.theta2": {},
+    "17.theta3": {"1.338": CHECKS["fig06"]["1.338"], "2.666": CHECKS["fig06"]["2.666"],
+                  "1.175": CHECKS["fig06"]["1.175"], "2.921": CHECKS["fig06"]["2.921"],
+                  "0.271": CHECKS["fig06"]["0.271"]},
+    "19": {"3.4e-13": (fig08_max_K, "<=")},
+    "24.B2": {"1/16": (fig10_B2_top, "<="), "0.4254": CHECKS["fig06"]["0.4254"]},
+}
+
+
+#: not yet checked, literally (may only shrink; see the module docstring)
+BACKLOG = {
+    "ext_elliptic_error": "10⁻¹¹ 10⁻¹² 50 0.97 1.022 20 50".split(),
+    "ext_forced_response": (
+        "0.7227 10/9 0.99216 −0.98810 −0.93787 0.01984 0.91287 0.94444 0.152 16 20 20 4 "
+        "0.940 0.945 0.943154 0.870 0.865 0.868305 0.929733 0.925 0.930 0.708530 −1 0.705 "
+        "0.701287 0.705 0.700 0.534 −0.723 10 1.033047 1.030 1.035 0.990642 0.995 0.990 "
+        "10⁻¹² 10⁻⁷ 1.0728 0.738 1.0295 0.858"
+    ).split(),
+    "ext_melnikov_exact": "10".split(),
+    "ext_region_map": "10⁻⁹ 60 24 10⁻³ 1/16 1/16".split(),
+    "fig05": "0.125 1.318 0.125 0.125 1.125 0.125 1.125".split(),
+    "fig07": "0.811 0.723 1.112 1.318".split(),
+    "fig08": "40 3.4·10⁻¹³ 0.1 5 4 4 4 1.781 0.618 1.618 0.686".split(),
+    "fig09": "0.0625 1.414 1.803 2.4·10⁻¹² 0.33 1.33 3.2 5.3".split(),
+    "fig11": "60 3 28 30 3".split(),
+    "fig12": (
+        "0.7227 0.125 1.125 10⁻¹² 7.5·10⁻⁵ 11.97 0.9375 6.455 0.145 1.272 14.57 3·10⁻¹¹ "
+        "5.44 1.16 0.94 6.46 1.16 2.7 33 35"
+    ).split(),
+    "fig13": "10⁻¹⁰".split(),
+    "fig14": (
+        "10⁻¹² 0.125 1.125 0.045 0.405 0.913 1.047 1.27 0.577 0.603 0.90 0.227 0.294 2.56 "
+        "40 43"
+    ).split(),
+    "fig15": (
+        "1.254 3.98 1.519 3.28 1.894 2.64 2.252 2.22 0.169 0.118 0.266 0.216 3/8 4.38 "
+        "2.09 4.56 4.47 0.7"
+    ).split(),
+    "fig16": "0.7227 0.7227 1.38 1.045 0.984 −0.522 −1.5".split(),
+    "fig17": "4".split(),
+    "fig18": "0.8333 0.833 9.5 −1.79 −0.83 −1.79".split(),
+    "fig19": "8 8 4".split(),
+    "fig20": "−0.0844 11.8 −2 4".split(),
+}
+
+
+def _caption_numbers(name):
+    """The caption's numbers that need a check: all but configured values (a checked literal
+    is checked even where it equals a configured value)."""
+    checked = CHECKS.get(name, {})
+    return [n for n in numbers((CAPTIONS / f"{name}.rst").read_text())
+            if n in checked or not configured(name, n)]
+
+
+def _check(literal, fn_rel):
+    fn, rel = fn_rel
+    got = float(fn())
+    want = value_of(literal)
+    if rel == "<=":
+        return got <= want * (1 + 1e-12), f"{got:.4g} > {literal}"
+    return abs(got - want) <= half_unit(literal) * (1 + 1e-9), f"{got:.10g} is not {literal}"
+
+
+CAPTION_NAMES = sorted(p.stem for p in CAPTIONS.glob("*.rst"))
+
+
+@pytest.mark.parametrize("name", CAPTION_NAMES)
+def test_every_caption_number_is_configured_checked_or_in_the_backlog(name):
+    found = _caption_numbers(name)
+    checked = CHECKS.get(name, {})
+    backlog = list(BACKLOG.get(name, []))
+    unexplained = []
+    for n in found:
+        if n in checked:
+            continue
+        if n in backlog:
+            backlog.remove(n)
+        else:
+            unexplained.append(n)
+    assert not unexplained, f"{name}.rst: numbers neither configured nor checked: {unexplained}"
+    assert not backlog, f"{name}.rst: backlog entries no longer in the caption: {backlog}"
+
+
+@pytest.mark.parametrize("name,literal", [(n, lit) for n, c in CHECKS.items() for lit in c])
+def test_checked_caption_numbers_match_the_results(name, literal):
+    assert literal in _caption_numbers(name), f"{name}.rst no longer says {literal}"
+    ok, why = _check(literal, CHECKS[name][literal])
+    assert ok, f"{name}.rst says {literal}: {why}"
+
+
+def _note_numbers(row):
+    text = FIGURE_EVIDENCE[row]
+    figures = set(re.findall(r"\b(?:fig\d\d|ext_\w+)", text))
+    return [n for n in numbers(text) if not any(configured(f, n) for f in figures)]
+
+
+@pytest.mark.parametrize("row", sorted(FIGURE_EVIDENCE))
+def test_every_number_of_an_audit_figure_note_is_configured_or_checked(row):
+    checks = NOTE_CHECKS.get(row, {})
+    unexplained = [n for n in _note_numbers(row) if n not in checks]
+    assert not unexplained, f"FIGURE_EVIDENCE[{row!r}]: unchecked numbers {unexplained}"
+    for literal, check in checks.items():
+        assert literal in _note_numbers(row), f"FIGURE_EVIDENCE[{row!r}] no longer says {literal}"
+        ok, why = _check(literal, check)
+        assert ok, f"FIGURE_EVIDENCE[{row!r}] says {literal}: {why}"
+
+
+def test_the_number_scan_reads_every_written_form():
+    text = "at most 1.2·10⁻¹⁵. \\|K\\| ≤ 10⁻¹²; 3.4·10⁻¹³, 1e-12, 0.125. Eq. (17) and 1/16, −1.79"
+    assert numbers(text) == ["1.2·10⁻¹⁵", "10⁻¹²", "3.4·10⁻¹³", "1e-12", "0.125", "1/16", "−1.79"]
+    assert value_of("3.4·10⁻¹³") == pytest.approx(3.4e-13) and value_of("1/16") == 0.0625
+    assert half_unit("0.271") == pytest.approx(5e-4)
+
+
+def test_a_wrong_caption_number_fails_its_check():
+    ok, _ = _check("0.272", CHECKS["fig06"]["0.271"])
+    assert not ok
