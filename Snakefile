@@ -9,6 +9,7 @@ include: "workflow/rules/common.smk"
 include: "workflow/rules/derive.smk"
 include: "workflow/rules/figures.smk"
 include: "workflow/rules/free.smk"
+include: "workflow/rules/experiment.smk"
 include: "workflow/rules/report.smk"
 include: "workflow/rules/manifest.smk"
 
@@ -22,3 +23,8 @@ rule all:
         ELLIPTIC_TABLE,
         REPORT,
         MANIFEST,
+
+
+# every output of every rule, whichever rules file defines it, stays in place until its job
+# replaces it atomically (see kept() in workflow/rules/common.smk)
+keep_every_output(workflow.rules)

@@ -81,18 +81,25 @@ def _edited(*paths: Path):
             os.utime(p, ns=(st.st_atime_ns, st.st_mtime_ns))
 
 
+#: rules that only gather the outputs of others (they rerun after any change upstream)
+GATHER = {"all", "report", "manifest"}
+
+
 @pytest.mark.rebuild
-@pytest.mark.parametrize("edit, expected", [
-    ("workflow/dipteran/figures/fig13.py", {"fig13", "report", "all"}),
-    ("workflow/report/fig02.rst", {"report", "all"}),
-    ("workflow/dipteran/pipeline/report.py", {"report", "all"}),
-    ("workflow/dipteran/audit/engine.py", {"audit", "report", "all"}),
+@pytest.mark.parametrize("edit, computed", [
+    ("workflow/dipteran/figures/fig13.py", {"fig13"}),
+    ("workflow/report/fig02.rst", set()),
+    ("workflow/dipteran/pipeline/report.py", set()),
+    ("workflow/dipteran/audit/engine.py", {"audit"}),
 ], ids=["figure-module", "caption", "report-code", "audit-code"])
-def test_an_edit_reruns_exactly_what_uses_it(rebuild, edit, expected):
+def test_an_edit_reruns_exactly_what_uses_it(rebuild, edit, computed):
+    """Editing one figure module recomputes that figure (and the report), a caption or the
+    report code only the report, the audit code only the audit."""
     with _edited(rebuild / edit):
         dry = _snakemake(rebuild, "-n", "--cores", "1")
     assert dry.returncode == 0, dry.stderr[-3000:]
-    assert _planned(dry) == expected, dry.stdout[-3000:]
+    assert _planned(dry) - GATHER == computed, dry.stdout[-3000:]
+    assert "report" in _planned(dry)
 
 
 @pytest.mark.rebuild
@@ -101,7 +108,7 @@ def test_style_edit_reruns_every_figure(rebuild):
         dry = _snakemake(rebuild, "-n", "--cores", "1")
     figures = set(load(rebuild / "config" / "config.yaml",
                        rebuild / "config" / "schema.yaml")["figures"])
-    assert figures <= _planned(dry) and not {"audit", "derivations"} & _planned(dry)
+    assert _planned(dry) - GATHER == figures | ({"elliptic_table"} & _planned(dry))
 
 
 # --- interruption ----------------------------------------------------------------------------

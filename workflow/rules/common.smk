@@ -63,6 +63,15 @@ def kept(path):
     return update(path)
 
 
+def keep_every_output(rules):
+    """Flag every output of `rules` as kept (what kept() does for one path), unless it is a
+    temp(), pipe() or service() file, which Snakemake must manage itself."""
+    for r in rules:
+        for f in r.output:
+            if not {"temp", "pipe", "service"} & set(f.flags):
+                f.set_flags({**f.flags, "update": True})
+
+
 def figure_outputs(names):
     """Every file that the figure contract asks of the figures `names`."""
     out = []
