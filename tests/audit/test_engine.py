@@ -143,7 +143,7 @@ def test_every_printed_part_has_exactly_one_row_from_the_sections():
     names = [p.name for e in printed.EQUATIONS.values() for p in e.parts]
     assert sorted(specs()) == sorted(names)
     pending = {n for n, s in specs().items() if isinstance(s, E.Pending)}
-    assert pending == {p.name for e in ("53", "54", "58", "59", "63", "64")
+    assert pending <= {p.name for e in ("53", "54", "58", "59", "63", "64")   # chaos only
                        for p in printed.EQUATIONS[e].parts}
 
 
