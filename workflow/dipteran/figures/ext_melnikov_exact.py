@@ -11,7 +11,7 @@ import numpy as np
 
 from dipteran.chaos.melnikov_exact import melnikov
 from dipteran.core.params import Params
-from dipteran.figures.fig17 import legend_below, ratios, shown
+from dipteran.figures.fig17 import exact_curve, legend_below, ratios, shown
 from dipteran.pipeline import plotting
 
 SECTION = "Section 5.3: chaos (Melnikov thresholds)"
@@ -27,12 +27,12 @@ def run(cfg: dict, out: dict):
         for j, pt in enumerate(cfg["points"]):
             p = Params(pt["alpha"], pt["beta"], pt["gamma"], cfg["kappa"])
             name = f"{pt['orbit']}:alpha={p.alpha:g},beta={p.beta:g},gamma={p.gamma:g}"
-            mel = melnikov(p, Om, pt["orbit"])
+            grid, _ = exact_curve(p, Om, pt["orbit"])
+            mel = melnikov(p, grid, pt["orbit"])
             ax = axes[0 if pt["orbit"] == "homoclinic" else 1]
             lbl = rf"$\alpha={p.alpha:g},\beta={p.beta:g},\gamma={p.gamma:g}$"
-            ax.semilogy(Om, shown(mel.ratio, top), color=f"C{j}", label=lbl + " exact")
-            frames.append(plotting.tidy("ab"[ax is axes[1]], f"exact:{name}",
-                                        Om, mel.ratio))
+            ax.semilogy(grid, shown(mel.ratio, top), color=f"C{j}", label=lbl + " exact")
+            frames.append(plotting.tidy("ab"[ax is axes[1]], f"exact:{name}", grid, mel.ratio))
             for key in pt["approximations"]:
                 R, _ = ratios(key, p, Om, False)
                 ax.semilogy(Om, shown(R["corrected"], top), color=f"C{j}", **APPROX_STYLE)
@@ -40,9 +40,9 @@ def run(cfg: dict, out: dict):
                 for s in ("corrected", "printed"):
                     frames.append(plotting.tidy("ab"[ax is axes[1]], f"{s}:{key}:{name}", Om,
                                                 R[s]))
-            axes[2].plot(Om, mel.F, color=f"C{j}", linestyle="-" if pt["orbit"] == "homoclinic"
+            axes[2].plot(grid, mel.F, color=f"C{j}", linestyle="-" if pt["orbit"] == "homoclinic"
                          else "--", label=lbl + f" {pt['orbit'][:3]}.")
-            frames.append(plotting.tidy("c", f"F:{name}", Om, mel.F))
+            frames.append(plotting.tidy("c", f"F:{name}", grid, mel.F))
             frames.append(plotting.tidy("J", name, [0.0], [mel.J]))
         for ax, title in zip(axes[:2], ("homoclinic loops of the saddle (region IV)",
                                         "heteroclinic connections")):
