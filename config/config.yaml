@@ -231,3 +231,90 @@ figures:
       - {alpha: 2.5, beta: 1.0, gamma: 0.0, orbit: heteroclinic, approximations: [pendulum, soft_duffing]}
       - {alpha: 0.3, beta: 0.5, gamma: 0.0, orbit: heteroclinic, approximations: [pendulum]}
       - {alpha: 1.0, beta: 1.5, gamma: 0.0, orbit: heteroclinic, approximations: []}
+  fig01:               # the mechanism of Fig. 1(c) drawn from its geometry (the virtual prototype's a, b, l, d)
+    angles: [0.3, 0.7, 1.6]     # theta (rad) of the three drawings
+  fig22:               # static moment against theta: bench data, nominal and fitted theory, residuals
+    theta_points: 721
+    inputs:
+      static: results/experiment/static.csv
+      predictions: results/experiment/predictions.csv
+      fit: results/experiment/fit.csv
+      meta: results/experiment/meta.json
+  fig23:               # free releases: amplitude-frequency over the exact backbone; time histories
+    backbone_points: 40
+    histories: 2                 # releases drawn as time histories (the first ones)
+    inputs:
+      cycles: results/experiment/cycles.csv
+      predictions: results/experiment/predictions.csv
+      fit: results/experiment/fit.csv
+      meta: results/experiment/meta.json
+  fig24:               # forced sweeps up and down over the continued response of the fitted model
+    inputs:
+      sweeps: results/experiment/sweeps.csv
+      theory: results/experiment/theory_forced.csv
+      meta: results/experiment/meta.json
+  ext_tangency:        # first homoclinic/heteroclinic tangency from the manifolds vs Melnikov (full model)
+    model: {alpha: 1.0, beta: 1.5, gamma: 0.0, kappa: 1.0, xi: 0.1}
+    Omega: 1.0         # panels (a)-(c)
+    factors: [0.5, 0.75, 1.0]   # (a, b): separation d at these multiples of the tangency M0
+    xi:                # (c): the ratio tangency/(xi R) -> 1 as xi -> 0
+      homoclinic: [0.1, 0.05, 0.02, 0.01, 0.005]
+      heteroclinic: [0.1, 0.05, 0.02, 0.01, 0.005]
+    Omega_curve: {min: 0.4, max: 2.0, n: 33}   # (d): Melnikov curves xi R(Omega0)
+    Omega_points:      # (d): tangencies (single shooting of the saddle orbit needs Omega0 >~ 0.8)
+      homoclinic: [1.0, 1.2, 1.4, 1.6]
+      heteroclinic: [0.8, 1.0]
+  ext_lyapunov_map:    # largest Lyapunov exponent over (Omega0, M0), chunk job + gather (rules/chaos.smk)
+    model: {alpha: 1.0, beta: 1.5, gamma: 0.0, kappa: 1.0, xi: 0.1}
+    fidelity: default  # or publication
+    grids:
+      default: {Omega: {min: 0.4, max: 2.0, n: 41}, M0: {min: 0.01, max: 0.6, n: 40},
+                initial: 2, transient: 150, periods: 300}
+      publication: {Omega: {min: 0.4, max: 2.0, n: 161}, M0: {min: 0.005, max: 0.6, n: 120},
+                    initial: 4, transient: 500, periods: 2000}
+    steps_per_period: 64   # RK4 (and at most DT_MAX = 0.08 per step)
+    segments: 10       # batch means of the error bars
+    seed: 20261215     # start states of grid point k: default_rng([seed, k])
+    chunk: 164         # grid points per chunk job
+    chaos_level: 0.01  # the contour lambda_1 = chaos_level
+    melnikov_points: 81
+    inputs: {grid: results/chaos/ext_lyapunov_map.csv}
+  ext_basins:          # basins at the strobe phase below/above the homoclinic tangency, chunk job + gather
+    model: {alpha: 1.0, beta: 1.5, gamma: 0.0, kappa: 1.0, xi: 0.1, Omega: 1.0}
+    cases:
+      - {name: below, M0: 0.08}
+      - {name: above, M0: 0.125}
+    window: {theta: [-2.0, 2.0], omega: [-1.2, 1.2]}
+    fidelity: default  # or publication
+    grids:
+      default: {n: 160, periods: 40}
+      publication: {n: 640, periods: 80}
+    steps_per_period: 64
+    chunk: 12800       # starts per chunk job
+    inputs: {grid: results/chaos/ext_basins.csv}
+  ext_poincare:        # stroboscopic sections of chaotic attractors (points from ext_lyapunov_map)
+    model: {alpha: 1.0, beta: 1.5, gamma: 0.0, kappa: 1.0, xi: 0.1}
+    periods: 10000
+    transient: 500
+    steps_per_period: 64
+    points:
+      - {Omega: 0.8, M0: 0.15, start: [0.5, 0.0]}
+      - {Omega: 1.2, M0: 0.4, start: [0.5, 0.0]}
+      - {Omega: 0.5, M0: 0.52, start: [0.5, 0.0]}
+
+# bench data (Section 6): a folder of CSV + YAML sidecars, validated before any job
+# (data/experimental/README.md); `snakemake --config experimental_dir=PATH` for your own
+experimental_dir: data/experimental
+experiment:            # processing and identification of the bench data (dipteran.experiment)
+  seed: 20261215       # bootstrap draws
+  static_bootstrap: 100    # refits of the static curve on resampled readings
+  release_bootstrap: 4     # refits of the releases on resampled residuals (each ~1-3 s)
+  release_window: 30.0     # dimensionless time after each release that the time-domain fit uses
+  continuation_ds_max: 0.02    # largest pseudo-arclength step of the forced theory
+  synthetic:           # the opt-in target synthetic_data: the virtual prototype measured
+    seed: 20261215
+    static_angles_deg: [-165, -150, -135, -120, -105, -90, -75, -60, -45, -30, -15, 0, 15, 30,
+                        45, 60, 75, 90, 105, 120, 135, 150, 165, 180]
+    releases_deg: [60, 100, 150, -120]
+    release_duration: 4.0    # s
+    sweep: {f_min: 5.0, f_max: 9.0, f_step: 0.1, moment_amplitude: 0.015, periods: 60, settle: 0.02}

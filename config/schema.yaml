@@ -89,6 +89,40 @@ properties:
       points: {type: integer, minimum: 200, maximum: 100000}
       dps: {type: integer, minimum: 30, maximum: 200}
       seed: {type: integer, minimum: 0}
+  experimental_dir:
+    description: folder of bench CSVs with YAML sidecars (data/experimental/README.md)
+    type: string
+    minLength: 1
+  experiment:
+    type: object
+    additionalProperties: false
+    required: [seed, static_bootstrap, release_bootstrap, release_window, continuation_ds_max, synthetic]
+    properties:
+      seed: {type: integer, minimum: 0}
+      static_bootstrap: {type: integer, minimum: 0, maximum: 10000}
+      release_bootstrap: {type: integer, minimum: 0, maximum: 1000}
+      release_window: {type: number, exclusiveMinimum: 0}
+      continuation_ds_max: {type: number, exclusiveMinimum: 0, maximum: 0.5}
+      synthetic:
+        type: object
+        additionalProperties: false
+        required: [seed, static_angles_deg, releases_deg, release_duration, sweep]
+        properties:
+          seed: {type: integer, minimum: 0}
+          static_angles_deg: {type: array, minItems: 8, items: {type: number, minimum: -180, maximum: 180}}
+          releases_deg: {type: array, minItems: 1, items: {type: integer, minimum: -179, maximum: 179}}
+          release_duration: {type: number, exclusiveMinimum: 0.5, maximum: 30}
+          sweep:
+            type: object
+            additionalProperties: false
+            required: [f_min, f_max, f_step, moment_amplitude, periods, settle]
+            properties:
+              f_min: {type: number, exclusiveMinimum: 0}
+              f_max: {type: number, exclusiveMinimum: 0}
+              f_step: {type: number, exclusiveMinimum: 0}
+              moment_amplitude: {type: number, exclusiveMinimum: 0, description: "N m, total about O"}
+              periods: {type: integer, minimum: 10, maximum: 1000}
+              settle: {type: number, exclusiveMinimum: 0, maximum: 0.5}
   figures:
     # one block per figure; the schema of figures.NAME is config/schema.d/NAME.yaml, merged
     # in by dipteran.config.load_schema (every figure with a schema must be configured)

@@ -1,0 +1,239 @@
+"""Identification of the model's parameters from bench data, with uncertainty (lmfit).
+
+Static curve (dimensionless, nominal units of `units`):
+    M(theta_m) = sigma M_s(theta_m - delta; alpha, beta, gamma) - bias + mu_s s,
+with M_s from dipteran.moment (Eq. 13b, derived), theta_m the instrument's angle, delta its
+zero offset, sigma = k l^2 / (k l^2)_nominal the moment scale, bias a constant moment, mu_s
+the hinge friction and s = +1 / -1 the approach direction.  What is NOT identifiable: M_s
+depends on (alpha, beta, gamma, sigma) through three combinations only (scaling alpha and
+beta by lambda, sigma by 1/lambda and shifting gamma leaves M unchanged), and alpha <-> beta
+is a symmetry.  The missing combination is fixed by the gravity moment m g d, which weighing
+gives (sidecar m, d): gamma sigma = m g d/(k l^2)_nominal.  The order alpha < beta is taken
+from the sidecar's a < b.  Each reading is weighted by sqrt(u_M^2 + (K u_theta)^2)
+(effective variance, K = dM/dtheta, Eq. 18).
+
+Free releases: kappa, xi and the friction mu (units of system (10)), the camera's zero
+offset and a release-time correction per release; gamma and the bias are the static fit's,
+alpha and beta are refined with the static fit as a Gaussian prior (so its uncertainty
+propagates).  The model is integrated by the kernels (dipteran.simulate) half-swing by
+half-swing: between turning points sgn(omega) is constant, so the Coulomb moment and the bias
+are one constant moment C = bias - mu sgn(omega), which is the kernel's forcing
+M0 sin(Omega T + phi) with Omega -> 0 and phi = +-pi/2.  At a turning point where
+|M_s - bias| <= mu the wings stick.  kappa is identified in the nominal time unit.
+
+Uncertainty: standard errors from the covariance (lmfit; static readings carry their own
+uncertainty, so the static covariance is not rescaled; the release residuals' sigma is
+estimated, so theirs is) and from a bootstrap of n_boot refits (static: readings resampled;
+releases: each release's residuals resampled onto its fitted curve).
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import lmfit
+import numpy as np
+import pandas as pd
+
+from dipteran.core.params import Params
+from dipteran.integrate.simulate import Event, simulate
+from dipteran.statics.landscape import moment, stiffness
+
+#: the kernel's forcing frequency that makes M0 sin(Omega T + pi/2) a constant moment
+OMEGA_CONSTANT = 1e-12
+STATIC_NAMES = ("alpha", "beta", "gamma", "sigma", "delta", "bias", "mu_s")
+DYNAMIC_NAMES = ("kappa", "xi", "mu", "delta_cam")
+#: the static fit's parameters that the release fit refines (with the static fit as prior)
+REFINED = ("alpha", "beta")
+
+
+@dataclass
+class Fit:
+    """Fitted values, covariance and bootstrap standard errors, residuals, chi^2/dof."""
+
+    values: dict
+    stderr: dict
+    bootstrap: dict
+    residual: np.ndarray      # (data - model) / uncertainty
+    chisqr_dof: float
+    result: lmfit.minimizer.MinimizerResult
+
+    def table(self, data_set: str, truth: dict | None = None) -> pd.DataFrame:
+        rows = [{"data_set": data_set, "parameter": n, "value": v,
+                 "stderr_covariance": self.stderr.get(n, np.nan),
+                 "stderr_bootstrap": self.bootstrap.get(n, np.nan),
+                 "truth": (truth or {}).get(n, np.nan)} for n, v in self.values.items()]
+        return pd.DataFrame(rows)
+
+
+# -- static -----------------------------------------------------------------------------------
+def static_model(theta_m, direction, v: dict):
+    """The dimensionless holding moment at instrument angle theta_m (see module doc)."""
+    p = Params(alpha=v["alpha"], beta=v["beta"], gamma=v["gamma"])
+    return v["sigma"] * moment(np.asarray(theta_m) - v["delta"], p) - v["bias"] + \
+        v["mu_s"] * np.asarray(direction)
+
+
+def _static_params(alpha0, beta0, gamma_g, friction: bool):
+    ps = lmfit.Parameters()
+    ps.add("alpha", alpha0, min=0.05 * alpha0, max=20 * alpha0)
+    ps.add("beta", beta0, min=0.05 * beta0, max=20 * beta0)
+    ps.add("sigma", 1.0, min=0.1, max=10.0)
+    ps.add("gamma_g", gamma_g, vary=False)
+    ps.add("gamma", expr="gamma_g / sigma")
+    ps.add("delta", 0.0, min=-0.5, max=0.5)
+    ps.add("bias", 0.0, min=-1.0, max=1.0)
+    ps.add("mu_s", 0.0, min=0.0, max=1.0, vary=friction)
+    return ps
+
+
+def fit_static(theta_m, moment_m, u_moment, u_theta, direction, alpha0, beta0, gamma_g,
+               n_boot: int = 0, seed: int = 0) -> Fit:
+    """Fit the static curve (dimensionless arrays).  direction: +1/-1 per reading, or all 0
+    (no direction column: friction not identifiable, mu_s fixed at 0)."""
+    th, M = np.asarray(theta_m, float), np.asarray(moment_m, float)
+    s = np.asarray(direction, float)
+    friction = bool(np.any(s > 0) and np.any(s < 0))
+    p_nom = Params(alpha=alpha0, beta=beta0, gamma=gamma_g)
+    u = np.sqrt(np.asarray(u_moment) ** 2 + (stiffness(th, p_nom) * np.asarray(u_theta)) ** 2)
+
+    def run(idx, start):
+        def resid(ps):
+            return (M[idx] - static_model(th[idx], s[idx], ps.valuesdict())) / u[idx]
+        return lmfit.minimize(resid, start, method="leastsq", scale_covar=False)
+
+    start = _static_params(alpha0, beta0, gamma_g, friction)
+    res = run(np.arange(th.size), start)
+    names = [n for n in STATIC_NAMES if friction or n != "mu_s"]
+    boot = {}
+    if n_boot:
+        rng = np.random.default_rng(seed)
+        draws = []
+        for _ in range(n_boot):
+            idx = rng.integers(0, th.size, th.size)
+            if friction and (np.all(s[idx] > 0) or np.all(s[idx] < 0)):
+                continue
+            draws.append([run(idx, res.params).params[n].value for n in names])
+        boot = dict(zip(names, np.std(draws, axis=0, ddof=1)))
+    return _fit(res, names, boot)
+
+
+def _fit(res, names, boot) -> Fit:
+    vals = {n: float(res.params[n].value) for n in names}
+    err = {n: float(res.params[n].stderr) if res.params[n].stderr is not None else np.nan
+           for n in names}
+    return Fit(vals, err, {k: float(v) for k, v in boot.items()}, res.residual,
+               float(res.redchi), res)
+
+
+# -- free releases through the kernels -------------------------------------------------------
+def release_model(p: Params, bias: float, mu: float, theta0: float, T) -> np.ndarray:
+    """theta(T) (T >= 0 from a release at rest at theta0) with hinge Coulomb friction mu and
+    a constant bias moment, integrated exactly half-swing by half-swing by dipteran.simulate."""
+    T = np.asarray(T, float)
+    out = np.full(T.size, theta0)
+    t, th = 0.0, theta0
+    while True:
+        net = -float(moment(th, p)) + bias
+        if abs(net) <= mu:                       # stuck at a turning point
+            out[T >= t] = th
+            return out
+        s = np.sign(net)
+        C = bias - mu * s
+        q = p.replace(M0=abs(C), Omega=OMEGA_CONSTANT, phi=np.copysign(np.pi / 2, C))
+        m = T > t
+        if not m.any():
+            return out
+        t_end = T[-1] - t
+        tr = simulate(q, (th, 0.0), t_end, t_eval=T[m] - t,
+                      events=[Event("omega", 0.0, direction=-int(s), terminal=1)])
+        n = tr.t.size
+        out[np.nonzero(m)[0][:n]] = tr.theta
+        if not tr.events[0].t.size:
+            return out
+        t, th = t + float(tr.events[0].t[0]), float(tr.events[0].y[0, 0])
+
+
+@dataclass(frozen=True)
+class ReleaseData:
+    """A processed release, ready to fit: T from the detected release, measured theta, the
+    measured angle of the hold, and the noise sigma."""
+
+    T: np.ndarray
+    theta: np.ndarray
+    theta_hold: float
+    noise: float
+
+
+def _dynamic_params(releases, static, kappa0, xi0, mu0):
+    ps = lmfit.Parameters()
+    ps.add("alpha", static["alpha"], min=0.05, max=50.0)
+    ps.add("beta", static["beta"], min=0.05, max=50.0)
+    ps.add("kappa", kappa0, min=0.05, max=20.0)
+    ps.add("xi", xi0, min=0.0, max=1.0)
+    ps.add("mu", mu0, min=0.0, max=0.5)
+    ps.add("delta_cam", 0.0, min=-0.5, max=0.5)
+    for i, _ in enumerate(releases):
+        ps.add(f"tau_{i}", 0.0, min=-2.0, max=2.0)
+    return ps
+
+
+def fit_releases(releases: list[ReleaseData], static: dict, prior_cov, kappa0=1.0, xi0=0.01,
+                 mu0=0.001, n_boot: int = 0, seed: int = 0) -> Fit:
+    """Fit kappa, xi, mu (and the camera offset, release times) to the releases.  alpha and
+    beta vary too, held to the static fit by a Gaussian prior (its 2 x 2 covariance
+    prior_cov), so that their uncertainty reaches kappa, xi and mu; gamma and the bias are
+    the static fit's."""
+    base = Params(alpha=static["alpha"], beta=static["beta"], gamma=static["gamma"])
+    bias = static["bias"] / static["sigma"]
+    whiten = np.linalg.inv(np.linalg.cholesky(np.asarray(prior_cov, float)))
+    centre = np.array([static["alpha"], static["beta"]])
+
+    def model(v, r: ReleaseData, i):
+        p = base.replace(alpha=v["alpha"], beta=v["beta"], kappa=v["kappa"], xi=v["xi"])
+        return release_model(p, bias, v["mu"], r.theta_hold - v["delta_cam"],
+                             r.T - v[f"tau_{i}"]) + v["delta_cam"]
+
+    def run(rels, start):
+        def resid(ps):
+            v = ps.valuesdict()
+            prior = whiten @ (np.array([v["alpha"], v["beta"]]) - centre)
+            return np.concatenate([(r.theta - model(v, r, i)) / r.noise
+                                   for i, r in enumerate(rels)] + [prior])
+        return lmfit.minimize(resid, start, method="leastsq", scale_covar=True,
+                              epsfcn=1e-10)
+
+    start = _dynamic_params(releases, static, kappa0, xi0, mu0)
+    v0 = start.valuesdict()
+    for i, r in enumerate(releases):          # the release times: a grid search first
+        taus = np.linspace(-1.5, 1.5, 31)
+        cost = [np.sum((r.theta - model({**v0, f"tau_{i}": tau}, r, i)) ** 2) for tau in taus]
+        start[f"tau_{i}"].value = float(taus[int(np.argmin(cost))])
+    res = run(releases, start)
+    boot = {}
+    if n_boot:
+        rng = np.random.default_rng(seed)
+        v = res.params.valuesdict()
+        fitted = [model(v, r, i) for i, r in enumerate(releases)]
+        draws = []
+        for _ in range(n_boot):
+            new = [ReleaseData(r.T, f + rng.choice(r.theta - f, r.T.size), r.theta_hold, r.noise)
+                   for r, f in zip(releases, fitted)]
+            draws.append([run(new, res.params).params[n].value for n in DYNAMIC_NAMES])
+        boot = dict(zip(DYNAMIC_NAMES, np.std(draws, axis=0, ddof=1)))
+    return _fit(res, DYNAMIC_NAMES, boot)
+
+
+def static_covariance(fit: Fit, names=REFINED) -> np.ndarray:
+    """The covariance of `names` from a static fit."""
+    order = list(fit.result.var_names)
+    idx = [order.index(n) for n in names]
+    return fit.result.covar[np.ix_(idx, idx)]
+
+
+def statistics(observed, predicted, uncertainty, n_params: int) -> dict:
+    """RMSE, R^2 and chi^2/dof of one data set against a model."""
+    o, p, u = (np.asarray(x, float) for x in (observed, predicted, uncertainty))
+    r = o - p
+    return {"n": int(o.size), "rmse": float(np.sqrt(np.mean(r ** 2))),
+            "r2": float(1 - np.sum(r ** 2) / np.sum((o - o.mean()) ** 2)),
+            "chi2_dof": float(np.sum((r / u) ** 2) / max(o.size - n_params, 1))}

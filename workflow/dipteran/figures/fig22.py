@@ -1,0 +1,69 @@
+"""Fig. 22(b): the static moment against theta: bench data with error bars, the theory of
+Eq. (13b) at the nominal geometry (alpha = a/l, beta = b/l, gamma = m g d/(k l^2)) and at
+the fitted parameters (dipteran.experiment.identify.fit_static), and the residuals.  The
+photograph of Fig. 22(a) cannot be reproduced."""
+import json
+from pathlib import Path
+
+import matplotlib.pyplot as plt
+import numpy as np
+import pandas as pd
+
+from dipteran.experiment import identify
+from dipteran.pipeline import plotting
+
+SECTION = "Section 6: experimental validation"
+
+
+def label(meta) -> str:
+    return "SYNTHETIC data (virtual prototype)" if meta["synthetic"] else "bench data"
+
+
+def fitted_values(fit: pd.DataFrame, data_set: str) -> dict:
+    rows = fit[fit["data_set"] == data_set]
+    return dict(zip(rows["parameter"], rows["value"]))
+
+
+def run(cfg: dict, out: dict):
+    inp = cfg["inputs"]
+    meta = json.loads(Path(inp["meta"]).read_text())
+    st = pd.read_csv(inp["static"])
+    fit = pd.read_csv(inp["fit"])
+    v = fitted_values(fit, "static")
+    nom = meta["nominal"]
+    th = np.linspace(-np.pi, np.pi, cfg["theta_points"])
+    nominal = identify.static_model(th, 0.0, {"alpha": nom["alpha"], "beta": nom["beta"],
+                                              "gamma": nom["gamma"], "sigma": 1.0, "delta": 0.0,
+                                              "bias": 0.0, "mu_s": 0.0})
+    frames = [plotting.tidy("a", "theory:nominal", th, nominal)]
+    with plotting.style():
+        fig, (ax, axr) = plt.subplots(2, 1, figsize=(6.4, 6.0), sharex=True,
+                                      gridspec_kw={"height_ratios": [3, 1.2]})
+        ax.plot(th, nominal, color="0.4", lw=1.0, ls="--",
+                label=rf"Eq. (13b), nominal $\alpha$={nom['alpha']:.3g}, $\beta$={nom['beta']:.3g}, "
+                      rf"$\gamma$={nom['gamma']:.3g}")
+        for s, name, color in ((1, "up", "C0"), (-1, "down", "C3")):
+            curve = identify.static_model(th, s, v)
+            ax.plot(th, curve, color=color, lw=1.0, label=f"fitted, approached {name}")
+            frames.append(plotting.tidy("a", f"theory:fitted:{name}", th, curve))
+            d = st[st["direction"] == s] if (st["direction"] != 0).any() else st
+            ax.errorbar(d["theta"], d["moment"], yerr=d["u_moment"], xerr=d["u_theta"], fmt="o",
+                        ms=3, color=color, elinewidth=0.8, capsize=1.5,
+                        label=f"{label(meta)}, {name}")
+            r = (d["moment"] - identify.static_model(d["theta"], d["direction"], v)) / d["u_moment"]
+            axr.plot(d["theta"], r, "o", ms=3, color=color)
+            frames += [plotting.tidy("a", f"data:{name}", d["theta"], d["moment"], d["u_moment"]),
+                       plotting.tidy("b", f"residual:{name}", d["theta"], r)]
+            if (st["direction"] == 0).all():
+                break
+        axr.axhline(0, color="0.5", lw=0.6)
+        ax.set(ylabel=r"$M_s$ (units of $2kl^2$)",
+               title=f"{label(meta)}: " + ", ".join(
+                   f"{n} = {v[n]:.4g}" for n in ("alpha", "beta", "gamma", "sigma")))
+        axr.set(xlabel=r"$\theta$ (rad)", ylabel="residual / u", xlim=(-np.pi, np.pi))
+        ax.legend(fontsize=6, loc="upper left")
+        plotting.panel_letter(ax, "a")
+        plotting.panel_letter(axr, "b")
+        fig.tight_layout()
+        plotting.save_figure(fig, out["png"], out["svg"])
+    return plotting.save_table(frames, out["csv"])

@@ -1,0 +1,89 @@
+"""Fig. 23(b): free releases from rest.  (a) per-cycle amplitude against frequency of every
+release (processing: turning points, in-well and cross-well cycles) over the exact
+conservative backbone of the nominal and the fitted model (dipteran.period, in-well around
+the right well and cross-well); (b, c) time histories of releases against the fitted model
+from the same release (the kernels, with Coulomb friction half-swing by half-swing).  The
+photograph of Fig. 23(a) cannot be reproduced."""
+import json
+from pathlib import Path
+
+import matplotlib.pyplot as plt
+import numpy as np
+import pandas as pd
+
+from dipteran.core.params import Params
+from dipteran.figures.fig22 import fitted_values, label
+from dipteran.free.conservative import period
+from dipteran.pipeline import plotting
+from dipteran.statics.landscape import equilibria, potential
+
+SECTION = "Section 6: experimental validation"
+
+
+def backbone(p: Params, n: int):
+    """(amplitude, frequency, kind) of free orbits released from rest at theta0 between the
+    right well's center and pi (in-well below the barrier level at 0, cross-well above)."""
+    center = max(e.theta for e in equilibria(p) if e.kind == "center")
+    barrier = float(potential(0.0, p))
+    th = np.linspace(center, np.pi, n + 2)[1:-1]
+    rows = []
+    for t0 in th:
+        if abs(float(potential(t0, p)) - barrier) < 1e-4:
+            continue                      # too near the separatrix: the period diverges
+        orb = period(p, float(t0))
+        rows.append((orb.amplitude, orb.frequency, orb.kind))
+    return pd.DataFrame(rows, columns=["amplitude", "frequency", "kind"])
+
+
+def run(cfg: dict, out: dict):
+    inp = cfg["inputs"]
+    meta = json.loads(Path(inp["meta"]).read_text())
+    cyc, pred = pd.read_csv(inp["cycles"]), pd.read_csv(inp["predictions"])
+    fit = pd.read_csv(inp["fit"])
+    vs, vd = fitted_values(fit, "static"), fitted_values(fit, "releases")
+    nom = meta["nominal"]
+    models = {"nominal": Params(alpha=nom["alpha"], beta=nom["beta"], gamma=nom["gamma"],
+                                kappa=nom["kappa"]),
+              "fitted": Params(alpha=vs["alpha"], beta=vs["beta"], gamma=vs["gamma"],
+                               kappa=vd["kappa"])}
+    frames = []
+    releases = list(dict.fromkeys(cyc["release"]))
+    shown = releases[:cfg["histories"]]
+    with plotting.style():
+        fig = plt.figure(figsize=(9.0, 6.4))
+        ax = fig.add_subplot(1, 2, 1)
+        hist = [fig.add_subplot(len(shown), 2, 2 * (i + 1)) for i in range(len(shown))]
+        for name, ls in (("nominal", "--"), ("fitted", "-")):
+            bb = backbone(models[name], cfg["backbone_points"])
+            for kind in ("in-well", "cross-well"):
+                b = bb[bb["kind"] == kind]
+                ax.plot(b["frequency"], b["amplitude"], color="0.3", ls=ls, lw=1.0,
+                        label=f"exact backbone, {name}" if kind == "in-well" else None)
+                frames.append(plotting.tidy("a", f"backbone:{name}:{kind}", b["frequency"],
+                                            b["amplitude"]))
+        for i, r in enumerate(releases):
+            c = cyc[cyc["release"] == r]
+            for kind, marker in (("in-well", "o"), ("cross-well", "s")):
+                ck = c[c["kind"] == kind]
+                ax.plot(ck["frequency"], ck["amplitude"], marker, ms=3, color=f"C{i}", mfc="none",
+                        label=f"{r} ({kind})" if len(ck) else None)
+                frames.append(plotting.tidy("a", f"data:{r}:{kind}", ck["frequency"],
+                                            ck["amplitude"]))
+        ax.set(xlabel=r"frequency $\Omega$ (units of $\omega_n$)",
+               ylabel="amplitude (half peak-to-peak, rad)",
+               title=f"{label(meta)}: releases from rest")
+        ax.legend(fontsize=5.5, loc="upper right")
+        plotting.panel_letter(ax, "a")
+        for axh, r, letter in zip(hist, shown, "bcd"):
+            x = pred[(pred["data_set"] == "release") & (pred["key"] == r)]
+            axh.plot(x["x"], x["observed"], ".", ms=1.5, color="C0", label=label(meta))
+            axh.plot(x["x"], x["predicted"], "-", lw=0.8, color="C3",
+                     label="fitted model (kernels, Coulomb friction)")
+            frames += [plotting.tidy(letter, f"data:{r}", x["x"], x["observed"]),
+                       plotting.tidy(letter, f"model:{r}", x["x"], x["predicted"])]
+            axh.set(xlabel=r"$T$ after the release", ylabel=r"$\theta$ (rad)", title=r)
+            axh.legend(fontsize=6, loc="upper right")
+            plotting.panel_letter(axh, letter)
+        fig.tight_layout()
+        plotting.save_figure(fig, out["png"], out["svg"])
+    return plotting.save_table(frames, out["csv"])

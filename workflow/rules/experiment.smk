@@ -1,0 +1,64 @@
+# Bench data (Section 6): validated at parse time, so a bad file stops the run before any job;
+# processed, fitted, compared with theory.  The folder is config experimental_dir.  The
+# validation imports no model code (formats + units; ~1.5 s, most of it frictionless).
+
+from dipteran.experiment import formats as _formats
+
+EXPERIMENTAL_DIR = config.get("experimental_dir", "data/experimental")
+try:
+    _BENCH = _formats.validate_folder(EXPERIMENTAL_DIR)
+except _formats.DataError as _err:
+    raise WorkflowError(f"bench data (config experimental_dir = {EXPERIMENTAL_DIR}): {_err}")
+BENCH_FILES = [str(f) for d in _BENCH for f in (d.csv, d.sidecar)]
+EXPERIMENT = f"{RESULTS}/experiment"
+EXPERIMENT_PROCESSED = {n: f"{EXPERIMENT}/{n}.csv" for n in _formats.PROCESSED} | {
+    "meta": f"{EXPERIMENT}/meta.json"}
+
+
+rule experiment_process:
+    message: "Processing the bench data in {params.folder} -> {EXPERIMENT}/"
+    input:
+        code=import_closure(scripts=["experiment_process.py"]),
+        data=BENCH_FILES,
+    output:
+        **EXPERIMENT_PROCESSED,
+    params:
+        folder=EXPERIMENTAL_DIR,
+    log:
+        f"{RESULTS}/logs/experiment_process.log",
+    script:
+        "../scripts/experiment_process.py"
+
+
+rule experiment_fit:
+    message: "Fitting the model to the bench data; residual statistics -> {output.residuals}"
+    input:
+        code=import_closure(scripts=["experiment_fit.py"]),
+        **EXPERIMENT_PROCESSED,
+    output:
+        fit=f"{EXPERIMENT}/fit.csv",
+        theory=f"{EXPERIMENT}/theory_forced.csv",
+        predictions=f"{EXPERIMENT}/predictions.csv",
+        residuals=f"{RESULTS}/tables/experiment_residuals.csv",
+    params:
+        cfg=config["experiment"],
+    log:
+        f"{RESULTS}/logs/experiment_fit.log",
+    script:
+        "../scripts/experiment_fit.py"
+
+
+rule synthetic_data:
+    # opt-in (not in `all`): the SYNTHETIC data set of the virtual prototype; the committed
+    # copy in data/experimental/ is refreshed by copying results/synthetic/* there
+    message: "Measuring the virtual prototype -> {output}"
+    input:
+        code=import_closure(scripts=["experiment_synthetic.py"]),
+    output:
+        directory(f"{RESULTS}/synthetic"),
+    params:
+        cfg=config["experiment"]["synthetic"],
+    log:
+        f"{RESULTS}/logs/synthetic_data.log",
+    script:
+        "../scripts/experiment_synthetic.py"
