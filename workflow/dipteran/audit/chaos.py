@@ -60,12 +60,15 @@ def _melnikov_rows(key: str) -> list[Audited]:
             "; ".join(where) + ": printed M(T_0) against the mpmath quadrature of "
             "int omega_s (-2 xi_0 omega_s + M0 sin(Omega_0 (T + T_0))) dT"),),
             note="derived: M(T_0) = -2 xi_0 J +- M0 F(Omega_0) sin(Omega_0 T_0), J = int omega_s^2 "
-                 "dT, F by residues (dipteran.chaos.melnikov); printed damping lacks the 2 of "
-                 "2 xi_0" + {"duffing": ", its forcing has a spurious 1/theta_1 and theta_1 "
-                             "stands for theta_3",
-                             "pendulum": ", its forcing term has no M0 and tanh for sech",
-                             "soft_duffing": ", its forcing term has no M0 and sinh for "
-                                             "csch"}[key],
+                 "dT, F by residues (dipteran.chaos.melnikov); printed " + {
+                     "duffing": "damping 4 theta_1^3/3 xi_0 lacks the 2 of 2 xi_0 (2J = 8 "
+                                "theta_3^3/(3 sqrt(kappa))), its forcing has a spurious 1/theta_1, "
+                                "and theta_1 stands for theta_3",
+                     "pendulum": "damping 4 pi^3/3 xi_0 where 2J = 16 sqrt(K_1/kappa) belongs; "
+                                 "its forcing term has no M0 and tanh for sech",
+                     "soft_duffing": "damping 4 theta_1^3/3 xi_0 (theta_1 = pi) where 2J = 4 sqrt2 "
+                                     "pi^3 sqrt(-K/kappa)/3 belongs; its forcing term has no M0 and "
+                                     "sinh for csch"}[key],
             shown=shown))
     return rows
 
