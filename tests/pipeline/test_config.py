@@ -312,7 +312,7 @@ def test_snakemake_refuses_bad_config_and_writes_nothing(clone, tmp_path, name, 
         text = dump({"figures": {"ext_forced_response": {"cases": cases}}})
     bad.write_text(text)
     before = _written(clone)
-    proc = _snakemake(clone, "--configfile", str(bad), *args)
+    proc = _snakemake(clone, *args, "--configfile", str(bad))   # targets before it
     out = proc.stdout + proc.stderr
     assert proc.returncode != 0, out
     assert f"{bad}: key {key}:" in out, out
