@@ -15,6 +15,6 @@ name, cfg = snakemake.params.name, snakemake.params.cfg  # noqa: F821
 out = {k: snakemake.output[k] for k in ("png", "svg", "csv")}  # noqa: F821
 try:
     table = figures.run(name, cfg, out)
-except (ValueError, TypeError, IndexError, KeyError, ZeroDivisionError, ArithmeticError) as err:
+except Exception as err:              # reported with the config key, the original chained
     raise blame(err, cfg, f"figures.{name}") from err
 log.info("%s: %d plotted numbers", name, len(table))
