@@ -4,6 +4,8 @@
 #                    tests read that rebuild (tests/conftest.py).
 # `make test-fast` : every test that does not need the rebuild.
 # `make test-cluster`: the Slurm scale-out tests (tests/cluster; they skip where Slurm is absent).
+# `make lab`       : JupyterLab on notebooks/ with this environment (jupytext sources open as
+#                    notebooks); LAB_ARGS="--no-browser --port=8888" passes options through.
 PY      ?= python3
 VENV    := .venv
 BIN     := $(VENV)/bin
@@ -11,7 +13,7 @@ UV_VER  := 0.13.14
 CORES   ?= all
 PYTEST  := $(BIN)/python -m pytest -n 2 --dist loadfile -ra
 
-.PHONY: all env rebuild test test-fast test-cluster bench clean-env
+.PHONY: all env rebuild test test-fast test-cluster bench lab browser slurm clean-env
 all: rebuild
 
 env: $(VENV)/.synced
@@ -26,14 +28,36 @@ $(VENV)/.synced: requirements.lock pyproject.toml
 rebuild: env
 	$(BIN)/python workflow/scripts/rebuild.py --cores $(CORES)
 
-test: env
+# Debian's packages the tests drive for real: a browser for the report, Slurm for scale-out.
+# Installed where missing and possible (root with apt-get); the tests that need them skip with
+# a clear message where they cannot be had.
+APT := DEBIAN_FRONTEND=noninteractive apt-get install -y -qq
+browser:
+	@command -v chromium >/dev/null && command -v chromedriver >/dev/null || \
+	  { command -v apt-get >/dev/null && [ "$$(id -u)" = 0 ] && \
+	    (apt-get update -qq && $(APT) chromium chromium-driver >/dev/null) || \
+	    echo "make browser: chromium could not be installed; the browser tests will skip"; }
+
+slurm:
+	@command -v slurmctld >/dev/null && command -v munged >/dev/null || \
+	  { command -v apt-get >/dev/null && [ "$$(id -u)" = 0 ] && \
+	    (apt-get update -qq && $(APT) slurm-wlm munge >/dev/null) || \
+	    echo "make slurm: Slurm could not be installed; the cluster tests will skip"; }
+
+test: env browser
 	$(PYTEST) -m "not cluster"
 
 test-fast: env
 	$(PYTEST) -m "not rebuild and not cluster"
 
-test-cluster: env
+test-cluster: env slurm
 	$(PYTEST) -m cluster
+
+LAB_SETTINGS := $(VENV)/share/jupyter/lab/settings
+lab: env
+	mkdir -p $(LAB_SETTINGS) && cp config/jupyterlab-overrides.json $(LAB_SETTINGS)/overrides.json
+	$(BIN)/python -m ipykernel install --sys-prefix --name python3 --display-name "Python 3 (dipteran .venv)" >/dev/null
+	$(BIN)/jupyter lab --ServerApp.root_dir=notebooks $$([ "$$(id -u)" = 0 ] && echo --allow-root) $(LAB_ARGS)
 
 bench: env
 	$(BIN)/python workflow/scripts/bench.py
