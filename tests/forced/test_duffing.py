@@ -155,10 +155,10 @@ def test_phase_derived_is_atan2_printed_is_wrong_quadrant_above_resonance():
 
 def test_effective_epsilon_predicts_the_exact_free_period_of_the_full_model():
     """omega^2/omega_0^2 - 1 - 3/4 eps A^2 = O(A^4) with the Lindstedt eps (which has the
-    -10/9 K2^2/K1^2 of the asymmetric well), but only O(A^2) with eps = K3/K1."""
+    -10/9 mu2^2/mu1^2 of the asymmetric well), but only O(A^2) with eps = mu3/mu1."""
     p = D.Params(1.0, 1.5)
     fit = duffing.well_fit(p, "theta3")
-    assert fit.K2 != 0
+    assert fit.mu2 != 0
     w0 = fit.Omega_n / np.sqrt(fit.kappa)
     res_eff, res_cub = [], []
     for A in (0.04, 0.02):

@@ -122,14 +122,14 @@ def _one_harmonic(fit, s_, M0):
 def test_one_harmonic_balance_error_is_the_predicted_second_order_term(s_):
     """Weakly forced, weakly damped (xi = 1e-4), off resonance, prototype well (asymmetric):
     the 1-HB of the Duffing fit misses only the frequency dependence of the quadratic term's
-    contribution, eps(Omega) = K3/K1 - 4/3 (K2^2/K1^2 + K2^2/(2 K1 (K1 - 4 kappa Omega^2)))
+    contribution, eps(Omega) = mu3/mu1 - 4/3 (mu2^2/mu1^2 + mu2^2/(2 mu1 (mu1 - 4 kappa Omega^2)))
     (second-order balance with mean and second harmonic, typed here as the oracle): relative
     error 3/4 |eps(Omega) - eps| A^2/|1 - kappa s^2|, which it matches to 2 %."""
     p = D.Params(1.0, 1.5, 0.0, 1.0, xi=1e-4)
     fit = duffing.well_fit(p, "theta3")
-    K1, K2, K3, kap = fit.K1, fit.K2, fit.K3, fit.kappa
+    mu1, mu2, mu3, kap = fit.mu1, fit.mu2, fit.mu3, fit.kappa
     W = s_ * fit.Omega_n
-    eps_W = K3 / K1 - 4 / 3 * (K2**2 / K1**2 + K2**2 / (2 * K1 * (K1 - 4 * kap * W**2)))
+    eps_W = mu3 / mu1 - 4 / 3 * (mu2**2 / mu1**2 + mu2**2 / (2 * mu1 * (mu1 - 4 * kap * W**2)))
     for M0 in (0.002, 0.001):
         q = p.replace(M0=M0, Omega=W)
         A = D.periodic_orbit(q, [fit.center, 0.0]).fundamental
@@ -139,11 +139,11 @@ def test_one_harmonic_balance_error_is_the_predicted_second_order_term(s_):
 
 
 def test_one_harmonic_balance_error_is_fourth_order_in_a_symmetric_well():
-    """Single well (K2 = 0, exact cubic term): the 1-HB error falls as A^4, the linear
+    """Single well (mu2 = 0, exact cubic term): the 1-HB error falls as A^4, the linear
     prediction's as A^2."""
     p = D.Params(2.5, 1.0, 0.0, 1.0, xi=0.05)
     fit = duffing.well_fit(p, "theta1")
-    assert fit.K2 == 0
+    assert fit.mu2 == 0
     s_ = 0.8
     errs, lin = [], []
     for M0 in (0.004, 0.002):
