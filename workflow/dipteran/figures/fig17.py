@@ -85,7 +85,7 @@ def draw_thresholds(key: str, cfg: dict, out: dict):
         ax = fig.add_subplot(2, 2, 1, projection="3d")
         W, X = np.meshgrid(Om, xis)
         for s, cmap in (("corrected", "viridis"), ("printed", None)):     # on the Omega grid
-            Z = np.clip(X * R[s][None, :], 0, top)
+            Z = np.clip(X * R[s][None, :], 0, top)        # flat at the top of the M0 axis
             if cmap:
                 ax.plot_surface(W, X, Z, cmap=cmap, linewidth=0, antialiased=False,
                                 rasterized=True, alpha=0.9)
