@@ -69,15 +69,18 @@ def test_up_to_date_tree_plans_nothing(rebuild):
 
 @contextlib.contextmanager
 def _edited(*paths: Path):
-    """Mark files as edited (a newer mtime), then restore their times."""
-    stats = [p.stat() for p in paths]
-    later = time.time() + 5
+    """Edit files (a comment line appended: new content and a newer mtime; Snakemake skips a
+    file whose mtime alone changed, by its recorded checksum), then restore them exactly."""
+    saved = [(p.read_bytes(), p.stat()) for p in paths]
     for p in paths:
+        p.write_bytes(p.read_bytes() + b"\n# edited\n")
+        later = time.time() + 5
         os.utime(p, (later, later))
     try:
         yield
     finally:
-        for p, st in zip(paths, stats):
+        for p, (data, st) in zip(paths, saved):
+            p.write_bytes(data)
             os.utime(p, ns=(st.st_atime_ns, st.st_mtime_ns))
 
 
@@ -163,9 +166,10 @@ def test_interrupted_rebuild_resumes_byte_identical(tmp_path):
     repo = tracked_copy(tmp_path / "interrupted")
     (repo / "reduced.yaml").write_text(REDUCED)
     shutil.copytree(clean / "results", repo / "results")     # the "committed" results
-    later = time.time() + 10                                 # an edit: everything reruns
     for module in ("figures/fig02.py", "figures/fig04.py", "pipeline/derivations.py"):
-        os.utime(repo / "workflow" / "dipteran" / module, (later, later))
+        f = repo / "workflow" / "dipteran" / module           # an edit: everything reruns
+        f.write_bytes(f.read_bytes() + b"\n# edited\n")
+        os.utime(f, (time.time() + 10, time.time() + 10))
     committed = [repo / "results" / f for f in reference]
     watcher = _Watcher(committed)
     watcher.start()
