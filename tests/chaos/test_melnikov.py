@@ -88,7 +88,10 @@ def test_printed_thresholds_evaluated_as_printed_hand_typed():
 # -- the full model -----------------------------------------------------------------------------
 FULL = [(Params(1.0, 1.5), "homoclinic"), (Params(1.0, 1.5), "heteroclinic"),
         (Params(2.5, 1.0), "heteroclinic"), (Params(0.3, 0.5), "heteroclinic"),
-        (Params(1.0, 1.5, 0.3, 2.0), "homoclinic")]
+        (Params(1.0, 1.5, 0.3, 2.0), "homoclinic"),
+        # near the cusp alpha = beta: a sharp saddle at 0 passed by the outer separatrix
+        (Params(2.5946, 2.6116, 1.2778, 1.5742), "heteroclinic"),
+        (Params(1.2535, 1.3786, 0.897, 1.531), "heteroclinic")]
 
 
 @pytest.mark.parametrize("p,orbit", FULL, ids=lambda v: str(v) if isinstance(v, str) else

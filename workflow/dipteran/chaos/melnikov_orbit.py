@@ -202,13 +202,15 @@ class HalfOrbit:
     # -- the time-domain route -------------------------------------------------------------------
     def _time_grid(self, W, want_T: bool = False):
         """Gauss-Legendre nodes in T on [0, T_end] (24 per panel; panels of at most T_end/64
-        and a quarter forcing period) with theta(T), |omega(T)| from the inverted table:
+        and a quarter forcing period, split at the table's panel ends) with theta(T),
+        |omega(T)| from the inverted table:
         returns (theta, |omega|, weights), or (T, |omega|, weights) if want_T."""
         T_end = self.T_end
         h = min(T_end / 64, np.pi / (2 * W) if W else np.inf)
         m = int(np.ceil(T_end / h))
         x, w = _gauss(24)
-        edges = np.linspace(0.0, T_end, m + 1)
+        # uniform edges, plus the table's panel ends (where the orbit has fast features)
+        edges = np.unique(np.concatenate([np.linspace(0.0, T_end, m + 1), self.T_start]))
         T = ((edges[:-1, None] + edges[1:, None]) / 2 + (edges[1:, None] - edges[:-1, None]) / 2
              * x[None, :]).ravel()
         wt = ((edges[1:, None] - edges[:-1, None]) / 2 * w[None, :]).ravel()
