@@ -270,6 +270,11 @@ def fmt(x, digits=10) -> str:
     return mpmath.nstr(mpmath.re(x) if isinstance(x, mpmath.mpc) else x, digits)
 
 
+def at(p, *extra: str) -> str:
+    """A parameter point (dipteran.Params) as the notes write it: alpha, beta and `extra`."""
+    return ", ".join(f"{n}={getattr(p, n):g}" for n in ("alpha", "beta", *extra))
+
+
 def _show(point) -> str:
     return ", ".join(f"{s_}={point[s_]:.6g}" for s_ in sorted(point, key=str))
 

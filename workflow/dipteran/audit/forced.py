@@ -12,7 +12,8 @@ import numpy as np
 import sympy as sp
 from scipy.integrate import solve_ivp
 
-from dipteran.audit.engine import Audited, Definition, Numeric, Symbolic, UpTo, fmt, residual, rhs
+from dipteran.audit.engine import (Audited, Definition, Numeric, Symbolic, UpTo, at, fmt,
+                                   residual, rhs)
 from dipteran.core import printed
 from dipteran.core.numeric import evaluate
 from dipteran.core.params import Params
@@ -94,7 +95,7 @@ def _evidence() -> tuple:
     eps_60 = sp.simplify(poly.coeff_monomial(u**3) / On2_60)
     K0 = next(e.stiffness for e in equilibria(SINGLE) if e.label == "theta1")
     K_60 = -K0 / np.pi**2
-    sign_ce = (f"single well alpha=2.5, beta=1: (60) has K = -K(0)/pi^2 = {fmt(K_60, 6)}; "
+    sign_ce = (f"single well {at(SINGLE)}: (60) has K = -K(0)/pi^2 = {fmt(K_60, 6)}; "
                f"printed K pi^2 = {fmt(K_60 * np.pi**2, 6)} < 0 (no real frequency), derived "
                f"-K pi^2 = K(0) = {fmt(-K_60 * np.pi**2, 6)}")
     flip_K = UpTo("the sign convention of K (K := -K_(60) > 0)", printed={K: -K})
@@ -121,8 +122,8 @@ def _evidence() -> tuple:
                    f"+ phi), u = theta - theta_c: an approximation of (10) about a center "
                    f"(dipteran.forced.duffing.well_fit); the damping of (10) there is "
                    f"C(theta_c) = 2 xi (alpha beta sin theta_c)^2/D(theta_c), 2 xi x "
-                   f"{fmt(_damping_ratio(PROTOTYPE, fit_p.center), 5)} at theta_3 of alpha=1, "
-                   f"beta=1.5 and 0 at a single well's center (sin 0 = 0)"),
+                   f"{fmt(_damping_ratio(PROTOTYPE, fit_p.center), 5)} at theta_3 of "
+                   f"{at(PROTOTYPE)} and 0 at a single well's center (sin 0 = 0)"),
         Audited("44.omega0", (Symbolic(rhs("44.omega0"), sp.sqrt(On2_60 / kappa),
                                        constraint=soft, up_to=(UpTo(
                                            flip_K.label + "; kappa = 1", printed={K: -K},
@@ -132,9 +133,9 @@ def _evidence() -> tuple:
                 f"frequency; {sign_ce}"),
         Audited("44.epsilon", (Symbolic(rhs("44.epsilon"), eps_60),),
                 f"(60) as (44): Omega_n^2 = {On2_60}, epsilon = {eps_60}, independent of K; "
-                f"single well alpha=2.5, beta=1 (K(0) = {fmt(fit_s.Omega_n**2, 6)}): the exact "
+                f"single well {at(SINGLE)} (K(0) = {fmt(fit_s.Omega_n**2, 6)}): the exact "
                 f"free period of (10) gives epsilon = {fmt(eps_meas_s, 6)} (hardening), the "
-                f"Taylor fit {fmt(fit_s.epsilon, 6)}; at theta_3 of alpha=1, beta=1.5: measured "
+                f"Taylor fit {fmt(fit_s.epsilon, 6)}; at theta_3 of {at(PROTOTYPE)}: measured "
                 f"{fmt(eps_meas_p, 6)}, fit {fmt(fit_p.epsilon, 6)} (mu3/mu1 = "
                 f"{fmt(fit_p.epsilon_cubic, 6)})"),
         Definition("45", None, "the one-harmonic trial solution of the harmonic balance (about "

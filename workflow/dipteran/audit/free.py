@@ -16,8 +16,8 @@ import numpy as np
 import sympy as sp
 from scipy.integrate import solve_ivp
 
-from dipteran.audit.engine import (KAPPA_1, Audited, Definition, Numeric, Symbolic, UpTo, fmt,
-                                   rhs)
+from dipteran.audit.engine import (KAPPA_1, Audited, Definition, Numeric, Symbolic, UpTo, at,
+                                   fmt, rhs)
 from dipteran.core import model, printed
 from dipteran.core.numeric import evaluate
 from dipteran.core.params import Params
@@ -106,7 +106,7 @@ def _periods() -> list:
     rows = [Audited("32", (
         Symbolic(printed_int, dTdth, constraint=_below, up_to=(KAPPA_1,)),
         Numeric(_printed_half(pg, og.energy), og.period / 2, "quadrature",
-                "alpha=1, beta=1.5, gamma=0.3, kappa=2, orbit through (0.4, 0): half period "
+                f"{at(pg, 'gamma', 'kappa')}, orbit through (0.4, 0): half period "
                 "from the printed integral between its own turning points / by quadrature")),
         f"dT/dtheta = sqrt(kappa/(2(H - PEN))); printed/derived integrand at gamma = 0: "
         f"{ratio} (sqrt(kappa) missing); the printed gamma (1 - cos theta) is half the derived "
@@ -121,7 +121,7 @@ def _periods() -> list:
     rows.append(Audited("36", (
         Symbolic(printed_36, sp.sqrt(-up_ev**2), constraint=lambda q: q[K] > EDGE),
         Numeric(2 * np.pi / float(printed_36.subs({K: th3.stiffness, kappa: p.kappa})), rich,
-                "quadrature", "alpha=1, beta=1.5 at theta_3: 2 pi/Omega_n (printed) / the "
+                "quadrature", f"{at(PROTOTYPE)} at theta_3: 2 pi/Omega_n (printed) / the "
                 "Richardson limit of exact small-orbit periods")),
         "linear frequency = |eigenvalue| at a center", sp.sqrt(-up_ev**2)))
     gamma0 = UpTo("kappa dropped (holds for kappa = 1); gamma = 0 as stated",
@@ -130,14 +130,14 @@ def _periods() -> list:
         Symbolic(printed.part("37").expr.rhs.function, dTdth, constraint=_below,
                  up_to=(gamma0,)),
         Numeric(rec["T"], orb.period / 2, "quadrature",
-                f"alpha=1, beta=1.5, gamma=0, kappa=1, H = PEN(0.5) = {fmt(E0)}: (37) between "
+                f"{at(p, 'gamma', 'kappa')}, H = PEN(0.5) = {fmt(E0)}: (37) between "
                 f"the turning points (38) / half the exact period", up_to=gamma0)),
         f"the text states gamma = 0; the event-located DOP853 period there is {fmt(T_ode, 13)}"))
     rows += _turning_points(dv, p, orb, rec, pg, og)
     rows.append(Definition("39", None, f"half the peak-to-peak angle (FreeOrbit.amplitude); "
-                                       f"alpha=1, beta=1.5, H = PEN(0.5): (39) with (38) = "
+                                       f"{at(PROTOTYPE)}, H = PEN(0.5): (39) with (38) = "
                                        f"{fmt(rec['A_f'], 13)}, exact {fmt(orb.amplitude, 13)}"))
-    where = f"alpha=1, beta=1.5, gamma=0, kappa=1, H = PEN(0.5) = {fmt(E0)}"
+    where = f"{at(p, 'gamma', 'kappa')}, H = PEN(0.5) = {fmt(E0)}"
     rows.append(Audited("40", (
         Numeric(rec["T"], orb.period, "quadrature",
                 f"{where}: T_fin - T_ini by (37), (38) / the period by quadrature"),
@@ -166,7 +166,7 @@ def _turning_points(dv, p, orb, rec, pg, og) -> list:
         rec_g = printed_recipe(pg, og.energy)
         pen_g = lambda v: float(evaluate("potential", v, pg))
         miss = max(abs(pen_g(rec_g[k]) - og.energy) for k in ("theta_ini", "theta_fin"))
-        gamma_note = (f"gamma=0.3 (alpha=1, beta=1.5, kappa=2): |PEN(theta_printed) - H| = "
+        gamma_note = (f"{at(pg, 'gamma', 'kappa')}: |PEN(theta_printed) - H| = "
                       f"{fmt(miss, 3)}: the printed angles are turning points for gamma = 0 "
                       f"only")
     except ValueError as err:
@@ -177,7 +177,7 @@ def _turning_points(dv, p, orb, rec, pg, og) -> list:
         rows.append(Audited(name, (
             Symbolic(sp.cos(rhs(name)), root, constraint=lambda q: q[H] < 0.5),
             Numeric(rec[angle], exact, "quadrature",
-                    "alpha=1, beta=1.5, gamma=0, H = PEN(0.5): (38) / the turning point of "
+                    f"{at(p, 'gamma')}, H = PEN(0.5): (38) / the turning point of "
                     "dipteran.period")),
             f"cos of a turning point of PEN(theta) = H at gamma = 0, solved by sympy; "
             f"theta_ini is the larger angle (acos decreases), contrary to (37)'s 0 < theta_ini "
@@ -231,7 +231,7 @@ def _elliptic_forms() -> list:
     lam_form = lambda f: sp.Eq(theta, _A * f(_lam * T + _u0, _m))
     return [
         Audited("33.theta", (Numeric(f33.period, orbit(q, th0).period, "quadrature",
-                                     "alpha=2.5, beta=1 (region II), theta_0 = 0.5 at rest: "
+                                     f"{at(SINGLE)} (region II), theta_0 = 0.5 at rest: "
                                      "period of the printed form / of the full model"),),
                 f"the printed form starts at theta = 0 (sn(0) = 0); exact (60): A sn(lambda T + "
                 f"u0, m), m = b A^2/(2a - b A^2), lambda = sqrt((b A^2/2 - a)/kappa): m = "
@@ -239,13 +239,13 @@ def _elliptic_forms() -> list:
                 f"-(1 + k^2) theta + 2 k^2 theta^3/theta_0^2 (unit time scale; "
                 f"tests/audit/test_free.py)", lam_form(sn)),
         Audited("33.k", (Numeric(f33.k**2, soft.m, "quadrature",
-                                 "alpha=2.5, beta=1, theta_0 = 0.5: parameter k^2 of the printed "
+                                 f"{at(SINGLE)}, theta_0 = 0.5: parameter k^2 of the printed "
                                  "modulus / m of the exact (60) solution"),),
                 "k = 2H/(1 - |alpha - beta|)^2 = H/PEN(0); in regions II, III the well bottom "
                 "is PEN(0), so k >= 1 for every orbit; in region I the well is at pi",
                 sp.Eq(_m, _A**2 / (2 * sp.pi**2 - _A**2))),
         Audited("34.theta", (Numeric(f34.period, orbit(p, 0.9, 0.1).period, "quadrature",
-                                     "alpha=1, beta=1.5, (theta_0, omega_0) = (0.9, 0.1): period "
+                                     f"{at(PROTOTYPE)}, (theta_0, omega_0) = (0.9, 0.1): period "
                                      "of the printed form / of the full model"),),
                 f"H/H_1 = {fmt(s34)} < 1: an in-well orbit (theta > 0 always), but theta_0 "
                 f"cn(T, k) changes sign; theta_0 cn(T, k) solves theta'' = (2k^2 - 1) theta - "
@@ -253,13 +253,13 @@ def _elliptic_forms() -> list:
                 f"T + u0, m), m = b A^2/(2 (b A^2 - a)), lambda = sqrt((b A^2 - a)/kappa)",
                 lam_form(cn)),
         Audited("34.k", (Numeric(f34_cross.k**2, sol_cn.m, "quadrature",
-                                 f"alpha=1, beta=1.5, (0, {w_cn}) across the wells: k^2 of the "
+                                 f"{at(PROTOTYPE)}, (0, {w_cn}) across the wells: k^2 of the "
                                  f"printed modulus / m of the exact (50) solution"),),
                 f"printed k = H/H_1 is < 1 only in the in-well band, where cn is not the "
                 f"solution; exact m = (1 + (E_b/E)^(1/2))/2, E_b = theta_3^4/4 = {fmt(E_b)}",
                 sp.Eq(_m, (1 + sp.sqrt(sp.Symbol("E_b") / sp.Symbol("E"))) / 2)),
         Audited("35.theta", (Numeric(f35.period, orbit(p, th0).period, "quadrature",
-                                     "alpha=1, beta=1.5, theta_0 = 0.5 at rest: period of the "
+                                     f"{at(PROTOTYPE)}, theta_0 = 0.5 at rest: period of the "
                                      "printed form / of the full model"),),
                 f"printed k = {fmt(f35.k)} > 1: theta_0 dn(T, k) = theta_0 cn(k T, 1/k) swings "
                 f"between +-0.5; the full model stays in 0.5 <= theta <= "
@@ -267,7 +267,7 @@ def _elliptic_forms() -> list:
                 f"+ u0, m), m = 2 - 2a/(b A^2), lambda = A sqrt(b/(2 kappa)), period "
                 f"{fmt(sol_dn.period)}", lam_form(dn)),
         Audited("35.k", (Numeric(f35.k**2, sol_dn.m, "quadrature",
-                                 "alpha=1, beta=1.5, theta_0 = 0.5: k^2 of the printed modulus "
+                                 f"{at(PROTOTYPE)}, theta_0 = 0.5: k^2 of the printed modulus "
                                  "/ m of the exact (50) solution"),),
                 "printed k = H_1/H < 1 needs H > H_1, the cross-well band, where dn is not the "
                 "solution; exact m = 2 r/(1 + r), r = (E/E_b)^(1/2); the inverse of (33), "
@@ -301,29 +301,29 @@ def _energy_bands() -> list:
     Hlo, Hhi = sp.Symbol("H_min"), sp.Symbol("H_max")
     return [
         Audited("42.AF1", (Numeric((0.0, H2_1), b1["libration"], "exact",
-                                   "alpha=0.3, beta=0.4 (region I, center pi): the band "
+                                   f"{at(reg1)} (region I, center pi): the band "
                                    "printed (0, H_2) / the libration band"),),
                 f"libration band PEN(center) < H < PEN(saddle): H_1 < H < H_2 (regions II, III, "
-                f"center 0) or H_2 < H < H_1 (region I, center pi); alpha=2.5, beta=1 (II): "
+                f"center 0) or H_2 < H < H_1 (region I, center pi); {at(SINGLE)} (II): "
                 f"none below H_1 = {fmt(H1_2)}; fig14(a); gamma = 0", sp.And(Hc < H, H < Hs)),
         Audited("42.AF2", (Numeric(H2_1, b1["rotation"], "exact",
-                                   "alpha=0.3, beta=0.4 (region I): lower edge of the band "
+                                   f"{at(reg1)} (region I): lower edge of the band "
                                    "printed H > H_2 / of the rotations"),),
                 f"rotations above max(H_1, H_2); agrees in regions II, III (rotation above "
-                f"{fmt(H2_2)} for alpha=2.5, beta=1); fig14(a)", Hhi < H),
+                f"{fmt(H2_2)} for {at(SINGLE)}); fig14(a)", Hhi < H),
         Audited("43.AF3", (Numeric((0.0, _printed_levels(iv)[1]), b4["libration"], "exact",
-                                   "alpha=1, beta=1.5: the band printed (0, H_2) / the in-well "
+                                   f"{at(PROTOTYPE)}: the band printed (0, H_2) / the in-well "
                                    "band"),),
                 f"in-well band 0 < H < min(H_1, H_2) (gamma = 0; the text's H < H_1 is right "
-                f"for alpha=1, beta=1.5); alpha=0.6, beta=0.7: up to H_2 = {fmt(H2_5)} < H_1 = "
+                f"for {at(PROTOTYPE)}); {at(iv2)}: up to H_2 = {fmt(H2_5)} < H_1 = "
                 f"{fmt(H1_5)}; fig14(b)", sp.And(0 < H, H < Hlo)),
         Audited("43.AF4", (Numeric((H1_5, H2_5), b5["cross"], "exact",
-                                   "alpha=0.6, beta=0.7: the band printed (H_1, H_2) / the "
+                                   f"{at(iv2)}: the band printed (H_1, H_2) / the "
                                    "cross-well band"),),
                 "cross-well band min(H_1, H_2) < H < max(H_1, H_2); agrees when H_1 < H_2, i.e. "
                 "max(alpha, beta) > 1 (gamma = 0); fig14(b)", sp.And(Hlo < H, H < Hhi)),
         Audited("43.AF5", (Numeric(H2_5, b5["rotation"], "exact",
-                                   "alpha=0.6, beta=0.7: lower edge of the band printed H > H_2 "
+                                   f"{at(iv2)}: lower edge of the band printed H > H_2 "
                                    "/ of the rotations"),),
                 "rotation band H > max(H_1, H_2); agrees when H_1 < H_2 (max(alpha, beta) > 1); "
                 "fig14(b)", Hhi < H)]
@@ -346,13 +346,13 @@ def _duffing() -> list:
         Definition("50.omega", None,
                    f"a model choice ('topologically equal'), not derived from (10): it keeps the "
                    f"equilibria 0, +-theta_3 (theta_4 = -theta_3 by symmetry) and their kinds; "
-                   f"its stiffness is 2 theta_3^2 at the wells and -theta_3^2 at 0 (alpha=1, "
-                   f"beta=1.5: {fmt(2 * th3.theta**2, 4)} and {fmt(-th3.theta**2, 4)}) where "
+                   f"its stiffness is 2 theta_3^2 at the wells and -theta_3^2 at 0 "
+                   f"({at(p)}: {fmt(2 * th3.theta**2, 4)} and {fmt(-th3.theta**2, 4)}) where "
                    f"(11) has K_3 = {fmt(K3, 4)} and K(0) = {fmt(K0, 4)}"),
         Audited("51", (Symbolic(H3, sp.Integer(0), via=dHdT(force), up_to=(norm,),
                                 corrected=kappa * omega**2 / 2 + (theta**2 - theta_3**2)**2 / 4),),
                 f"compared: dH_3/dT along (50) against 0 (theta_4 = -theta_3); kappa = 2, "
-                f"theta_3 = {fmt(th3.theta, 6)} (alpha=1, beta=1.5), from (0.3, 0.4): the "
+                f"theta_3 = {fmt(th3.theta, 6)} ({at(PROTOTYPE)}), from (0.3, 0.4): the "
                 f"printed H_3 drifts by {fmt(drift, 3)} along (50) (DOP853)"),
         Audited("52.theta", (
             Symbolic(rhs("52.theta"), sp.Integer(0), via=residual_in(force), up_to=(norm,),
@@ -362,7 +362,7 @@ def _duffing() -> list:
             "form in (50), and the form against the homoclinic orbit of (50); the time scale "
             "theta_3/sqrt(kappa) is missing: the printed form holds only where theta_3^2 = "
             "kappa, a relation between a parameter and an equilibrium that the paper does not "
-            f"impose (theta_3 = {fmt(th3.theta, 6)} at alpha=1, beta=1.5)", hom),
+            f"impose (theta_3 = {fmt(th3.theta, 6)} at {at(PROTOTYPE)})", hom),
         Audited("52.omega", (Symbolic(rhs("52.omega"), sp.diff(hom, T), up_to=(norm,)),),
                 "the T-derivative of the homoclinic orbit of (50); the printed form is the "
                 "T-derivative of the printed theta_hom (consistent with it), so it fails as "
@@ -390,7 +390,7 @@ def _pendulum() -> list:
         Audited("55.theta", (Symbolic(rhs("55.theta"), omega),), "definition of omega"),
         Definition("55.omega", None,
                    f"a model choice: keeps the center 0 and the saddles +-pi of regions II, III "
-                   f"with the linear stiffness K(0) (alpha=2.5, beta=1: K_1 = {fmt(pend.K1, 6)}); "
+                   f"with the linear stiffness K(0) ({at(SINGLE)}: K_1 = {fmt(pend.K1, 6)}); "
                    f"its saddle stiffness -K_1 differs from K(pi) = {fmt(Kpi, 6)}"),
         Audited("55.K1", (Symbolic(rhs("55.K1"), dv["K1"],
                                    via=lambda e: K_of(e).subs(printed.theta_1, 0),
@@ -398,14 +398,14 @@ def _pendulum() -> list:
                 "K_1 = K(theta_1) with theta_1 = 0 of Eq. (17): the pendulum's center is the "
                 "model's center (regions II, III)"),
         Audited("55.theta1", (Numeric(float(rhs("55.theta1")), center, "exact",
-                                      "alpha=2.5, beta=1: the printed theta_1 / the center of "
+                                      f"{at(SINGLE)}: the printed theta_1 / the center of "
                                       "(11) that (55) approximates"),),
-                f"K(pi) = {fmt(Kpi, 6)} < 0 at alpha=2.5, beta=1: a pendulum centred at pi "
+                f"K(pi) = {fmt(Kpi, 6)} < 0 at {at(SINGLE)}: a pendulum centred at pi "
                 f"sits on a saddle of (11); (17) and (56) put the center at 0",
                 sp.Eq(printed.theta_1, 0)),
         Audited("56", (Symbolic(H4, sp.Integer(0), via=dHdT(force), up_to=(unit,),
                                 corrected=kappa * omega**2 / 2 + K_1 * (1 - sp.cos(theta))),),
-                f"compared: dH_4/dT along (55) against 0; alpha=2.5, beta=1 (K_1 = "
+                f"compared: dH_4/dT along (55) against 0; {at(SINGLE)} (K_1 = "
                 f"{fmt(pend.K1, 6)}, kappa = 1), from (1, 0): the printed H_4 drifts by "
                 f"{fmt(drift, 3)} along (55)"),
     ]
@@ -445,11 +445,11 @@ def _soft_duffing() -> list:
         Audited("60.theta", (Symbolic(rhs("60.theta"), omega),), "definition of omega"),
         Definition("60.omega", None,
                    f"a model choice; only K < 0 gives the single soft well (center 0, saddles "
-                   f"+-pi; alpha=2.5, beta=1: K = {fmt(K_val, 6)}); K > 0 would make 0 a saddle "
+                   f"+-pi; {at(SINGLE)}: K = {fmt(K_val, 6)}); K > 0 would make 0 a saddle "
                    f"and +-pi centers. The paper leaves K unspecified"),
         Audited("61", (Symbolic(H5, sp.Integer(0), via=dHdT(force), up_to=(sign_K,),
                                 corrected=kappa * omega**2 / 2 + K * (theta**2 - sp.pi**2)**2 / 4),),
-                f"compared: dH_5/dT along (60) against 0; alpha=2.5, beta=1 (K = "
+                f"compared: dH_5/dT along (60) against 0; {at(SINGLE)} (K = "
                 f"{fmt(K_val, 6)}, kappa = 1), from (1, 0): the printed H_5 drifts by "
                 f"{fmt(drift, 3)} along (60)"),
     ]
