@@ -17,6 +17,9 @@ R = 2 J / F the threshold ratio M0/xi_0 (C = 2 xi_0).
     |omega_s| = c f(lambda T) with f in {sech tanh, sech, sech^2}; J by x = tanh(u); F from the
     Fourier transforms of f, each derived by the residue theorem (`fourier_lemmas`);
   * numeric (`quadrature`): mpmath Gauss-Legendre quadrature of J and F along the separatrix.
+
+The full model's own threshold is `melnikov_threshold` (dipteran.chaos.melnikov_exact,
+re-exported here).
 """
 from __future__ import annotations
 
@@ -27,6 +30,7 @@ import mpmath
 import sympy as sp
 
 from dipteran.chaos.approximations import KEYS, Approximation, approximation
+from dipteran.chaos.melnikov_exact import melnikov_threshold  # noqa: F401  (re-exported)
 from dipteran.chaos.melnikov_orbit import HalfOrbit, System
 from dipteran.core import printed
 from dipteran.core.symbols import M0, Omega, T, T0, kappa, theta, theta_1, theta_3, xi, xi0
@@ -234,6 +238,6 @@ def derivation_markdown() -> str:
     return "".join(out)
 
 
-__all__ = ["derivation_markdown", "separatrix_table", "KEYS", "ClosedForm", "closed_form", "corrected_ratio", "fourier_lemmas",
+__all__ = ["melnikov_threshold", "derivation_markdown", "separatrix_table", "KEYS", "ClosedForm", "closed_form", "corrected_ratio", "fourier_lemmas",
            "printed_ratio", "printed_melnikov", "quadrature", "Quadrature", "PRINTED",
            "PRINTED_READING"]
