@@ -110,3 +110,14 @@ def test_ext_exact_points_against_scipy_quadrature_oracle(built):
         r = rows(t, "ab"[pt["orbit"] == "heteroclinic"], f"exact:{name}")
         x, y = _near(r, 0.5)
         assert math.isclose(y, melnikov_ratio(p, x, pt["orbit"]), rel_tol=1e-5)
+
+
+@pytest.mark.parametrize("name", FIGS[:3])
+def test_caption_parameters_are_the_config_block(built, name):
+    import re
+    cfg, _ = built[name]
+    text = (Path(__file__).resolve().parents[2] / "workflow" / "report" / f"{name}.rst").read_text()
+    m = re.search(r"\(α, β, γ, κ\) = \(([^)]*)\)", text)
+    assert m, f"{name}.rst names no parameter point"
+    got = [float(v) for v in m.group(1).split(",")]
+    assert got == [cfg["alpha"], cfg["beta"], cfg["gamma"], cfg["kappa"]]
