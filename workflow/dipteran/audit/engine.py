@@ -25,15 +25,19 @@ Evidence types, and the threshold that decides each
            corrected=None)
       compares via(printed) with derived (via: e.g. a residual or dH/dT computed *from* the
       printed form; default identity; corrected: the derived form that belongs in the printed
-      form's place, needed where via is set: the tests put it there and expect "agrees").  sympy.simplify first (Settings.symbolic), then the
-      maximum relative difference at Settings.points random points (DOMAIN) at Settings.dps
-      digits against ``numeric_tolerance(dps) = 10**(DIGITS_LOST - dps)``.
+      form's place, needed where via is set: the tests put it there and expect "agrees").
+      sympy.simplify first (Settings.symbolic), then the maximum relative difference at
+      Settings.points random points (DOMAIN) at Settings.dps digits against
+      ``numeric_tolerance(dps) = 10**(DIGITS_LOST - dps)``.
       mode "proportional": equal up to one constant nonzero factor (an equation or a zero set).
       holds_when=UpTo(label, ...): the restriction under which the paper states the part
       applies; agreement there is "agrees" (the general difference goes in the note).
-      up_to=(UpTo(label, printed=subs|callable, derived=subs|callable), ...): a named,
-      harmless change (kappa = 1, an overall factor, a misprinted symbol); the engine applies
-      it and verifies that the difference then vanishes: "agrees_up_to" + the label.
+      up_to=(UpTo(label, printed=..., derived=..., both=...), ...): a named, harmless change
+      (kappa = 1, an overall factor, a misprinted symbol), each a substitution mapping or a
+      function: `printed` changes the printed form (before via), `derived` the derived side,
+      `both` restricts both compared sides (after via, e.g. both={kappa: 1}, KAPPA_1); the
+      engine applies it and verifies that the difference then vanishes: "agrees_up_to" + the
+      label.  A change that does not make it vanish buys nothing: "disagrees".
   Numeric(printed, derived, tol, where, up_to=None)
       two computed values (or equal-length tuples) of one quantity, from the printed form
       and from the derivation (or an independent route: quadrature, simulation); "agrees"
@@ -50,7 +54,7 @@ from __future__ import annotations
 
 import importlib
 import random
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass
 from functools import lru_cache
 from typing import Callable, Mapping, Union
 

@@ -14,7 +14,6 @@ from scipy.integrate import solve_ivp
 
 from dipteran.audit.engine import (Audited, Definition, Numeric, Symbolic, UpTo, at, fmt,
                                    residual, rhs)
-from dipteran.core import printed
 from dipteran.core.numeric import evaluate
 from dipteran.core.params import Params
 from dipteran.core.symbols import A_p, B, K, M0, Omega, Omega_n, epsilon, kappa, phi, s, xi

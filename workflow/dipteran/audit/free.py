@@ -207,7 +207,7 @@ def _printed_half(p: Params, energy: float) -> float:
         return float(travel_time(V, E, lo, hi, [c]))
 
 
-# -- (33)-(35) --------------------------------------------------------------------------------------
+# -- (33)-(35) ------------------------------------------------------------------------------
 _A, _lam, _u0, _m = sp.symbols("A lambda u_0 m")
 
 
@@ -448,7 +448,8 @@ def _soft_duffing() -> list:
                    f"+-pi; {at(SINGLE)}: K = {fmt(K_val, 6)}); K > 0 would make 0 a saddle "
                    f"and +-pi centers. The paper leaves K unspecified"),
         Audited("61", (Symbolic(H5, sp.Integer(0), via=dHdT(force), up_to=(sign_K,),
-                                corrected=kappa * omega**2 / 2 + K * (theta**2 - sp.pi**2)**2 / 4),),
+                                corrected=kappa * omega**2 / 2
+                                + K * (theta**2 - sp.pi**2)**2 / 4),),
                 f"compared: dH_5/dT along (60) against 0; {at(SINGLE)} (K = "
                 f"{fmt(K_val, 6)}, kappa = 1), from (1, 0): the printed H_5 drifts by "
                 f"{fmt(drift, 3)} along (60)"),

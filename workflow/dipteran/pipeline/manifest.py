@@ -4,10 +4,13 @@ the tests that check it.
 
 Everything is read from the sources, nothing typed: the library calls from the figure
 module's imports (and those of the shared helpers in dipteran.figures.layout it imports; only
-the callables), the tests from the test sources.  A test checks figure NAME when NAME appears in the test
-function's name (``test_fig06_...``), as a string in its body (``built["fig06"]``), or in the
-values of its ``pytest.mark.parametrize`` (directly or through a module-level list such as
-``FIGS``).  `unchecked(manifest)` lists the configured figures no test checks.
+the callables), the tests from the test sources.  An oracle test of figure NAME is a test
+function whose name contains NAME (``test_fig06_...``, anywhere under tests/), or a test
+function under tests/figures/ that reads the built figures (takes the fixture ``built``, made
+with tests/oracles.py ``build``) and names NAME as a string in its body (``built["fig06"]``)
+or in the values of its ``pytest.mark.parametrize`` (directly or through a module-level list
+such as ``FIGS``, also sliced).  `unchecked(manifest)` lists the configured figures no test
+checks.
 """
 from __future__ import annotations
 
