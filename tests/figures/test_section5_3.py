@@ -2,22 +2,46 @@
 
 Corrected thresholds are typed here as derived by hand (energy balance along the separatrix,
 Fourier transforms of sech and sech^2), printed ones from the paper's text; the exact
-full-model threshold is checked against the independent scipy quadrature of
-tests/chaos/melnikov_oracle.py (nested adaptive quadrature in theta)."""
+full-model threshold is checked against an independent route: the Melnikov integrals
+accumulated along a scipy DOP853 integration of the separatrix from its symmetric point
+towards the saddle, with the moment and damping typed by hand (tests/oracles.py)."""
 import math
-import sys
 from pathlib import Path
 
 import numpy as np
 import pytest
+from scipy.integrate import solve_ivp
+from scipy.optimize import brentq
 
-from oracles import K, build, rows, theta3
-from dipteran.core.params import Params
-
-sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "chaos"))
-from melnikov_oracle import melnikov_ratio  # noqa: E402
+from oracles import PEN, Dsq, K, M, build, rows, theta3
 
 FIGS = ["fig17", "fig19", "fig21", "ext_melnikov_exact"]
+
+
+def melnikov_ratio(cfg_or_point, W, orbit, kappa=None):
+    """R = J_c/|F| by DOP853 along the separatrix, from its symmetric point (T = 0) until
+    |theta - theta_s| = 1e-6 (closer, the integration error drives it off the stable manifold;
+    the rest of the orbit adds ~1e-6 relative)."""
+    al, be, ga = cfg_or_point["alpha"], cfg_or_point["beta"], cfg_or_point["gamma"]
+    ka = kappa if kappa is not None else cfg_or_point["kappa"]
+    if orbit == "homoclinic":
+        saddle, trig = 0.0, math.sin
+        th0 = brentq(lambda th: PEN(th, al, be, ga) - PEN(0.0, al, be, ga), theta3(al, be, ga),
+                     math.pi, xtol=1e-15)
+        y0 = [th0, 0.0, 0.0, 0.0]
+    else:
+        saddle, trig = math.pi, math.cos
+        y0 = [0.0, math.sqrt(2 * (PEN(math.pi, al, be, ga) - PEN(0.0, al, be, ga)) / ka), 0, 0]
+
+    def rhs(T, y):
+        th, om = y[0], y[1]
+        c = 2 * (al * be * math.sin(th)) ** 2 / Dsq(th, al, be)
+        return [om, -M(th, al, be, ga) / ka, c * om**2, abs(om) * trig(W * T)]
+
+    near = lambda T, y: abs(y[0] - saddle) - 1e-6
+    near.terminal = True
+    sol = solve_ivp(rhs, (0, 400), y0, method="DOP853", rtol=1e-12, atol=1e-14, events=near)
+    return sol.y[2, -1] / abs(sol.y[3, -1])
 
 
 def _near(r, x0):
@@ -84,12 +108,11 @@ def test_panels_are_the_ratio_scaled(built, name):
 
 
 @pytest.mark.parametrize("name,orbit", [("fig17", "homoclinic"), ("fig19", "heteroclinic")])
-def test_exact_threshold_against_scipy_quadrature_oracle(built, name, orbit):
+def test_exact_threshold_against_dop853_along_the_separatrix_oracle(built, name, orbit):
     cfg, t = built[name]
-    p = Params(cfg["alpha"], cfg["beta"], cfg["gamma"], cfg["kappa"])
     r = rows(t, "R", "exact")
     x, y = _near(r, 0.5)
-    assert math.isclose(y, melnikov_ratio(p, x, orbit), rel_tol=1e-5)
+    assert math.isclose(y, melnikov_ratio(cfg, x, orbit), rel_tol=1e-5)
 
 
 def test_ext_forcing_integral_changes_sign_near_omega_2_at_the_prototype(built):
@@ -102,14 +125,13 @@ def test_ext_forcing_integral_changes_sign_near_omega_2_at_the_prototype(built):
     assert len(crossings) and 1.8 < crossings[0] < 2.2
 
 
-def test_ext_exact_points_against_scipy_quadrature_oracle(built):
+def test_ext_exact_points_against_dop853_along_the_separatrix_oracle(built):
     cfg, t = built["ext_melnikov_exact"]
     for pt in cfg["points"][:1] + cfg["points"][3:4]:
-        p = Params(pt["alpha"], pt["beta"], pt["gamma"], cfg["kappa"])
-        name = f"{pt['orbit']}:alpha={p.alpha:g},beta={p.beta:g},gamma={p.gamma:g}"
+        name = f"{pt['orbit']}:alpha={pt['alpha']:g},beta={pt['beta']:g},gamma={pt['gamma']:g}"
         r = rows(t, "ab"[pt["orbit"] == "heteroclinic"], f"exact:{name}")
         x, y = _near(r, 0.5)
-        assert math.isclose(y, melnikov_ratio(p, x, pt["orbit"]), rel_tol=1e-5)
+        assert math.isclose(y, melnikov_ratio(pt, x, pt["orbit"], cfg["kappa"]), rel_tol=1e-5)
 
 
 @pytest.mark.parametrize("name", FIGS[:3])
