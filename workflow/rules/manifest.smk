@@ -12,7 +12,7 @@ rule manifest:
         code=import_closure("dipteran.pipeline.manifest", *[f"dipteran.figures.{f}" for f in FIGURES],
                             scripts=["manifest.py"]),
         captions=[f"workflow/report/{f}.rst" for f in FIGURES],
-        tests=sorted(str(p) for p in Path(workflow.basedir, "tests").rglob("test_*.py")),
+        tests=sorted(str(p) for p in Path("tests").rglob("test_*.py")),
     output:
         md=kept(MANIFEST[0]),
         json=kept(MANIFEST[1]),
