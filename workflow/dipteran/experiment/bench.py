@@ -183,8 +183,10 @@ def fit(processed: dict, cfg: dict, out: dict):
                            "nominal": nominal_static})]
     bias = values["bias"] / values["sigma"]
     for i, (r, name) in enumerate(zip(rels, pd.read_csv(processed["release_info"])["release"])):
-        model = identify.release_model(p, bias, values["mu"], r.theta_hold - values["delta_cam"],
-                                       r.T - fd.result.params[f"tau_{i}"].value) + values["delta_cam"]
+        fp = fd.result.params
+        model = identify.release_model(
+            p, bias, values["mu"], r.theta_hold + fp[f"dth_{i}"].value - values["delta_cam"],
+            r.T - fp[f"tau_{i}"].value) + values["delta_cam"]
         stats.append({"data_set": f"release {name}", "model": "fitted",
                       **identify.statistics(r.theta, model, np.full(r.T.size, r.noise),
                                             len(fd.values) / len(rels) + 1)})

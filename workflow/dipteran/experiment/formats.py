@@ -44,7 +44,9 @@ class DataError(ValueError):
     def __init__(self, file, line, column, problem, expected):
         self.file, self.line, self.column = str(file), line, column
         self.problem, self.expected = problem, expected
-        where = f"{self.file}, line {line}" + (f", column {column}" if column else "")
+        where = f"{self.file}, line {line}" + (
+            "" if not column else f", {column}" if str(column).startswith("key ")
+            else f", column {column}")
         super().__init__(f"{where}: {problem}; expected {expected}")
 
 

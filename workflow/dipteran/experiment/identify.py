@@ -13,7 +13,8 @@ from the sidecar's a < b.  Each reading is weighted by sqrt(u_M^2 + (K u_theta)^
 (effective variance, K = dM/dtheta, Eq. 18).
 
 Free releases: kappa, xi and the friction mu (units of system (10)), the camera's zero
-offset and a release-time correction per release; gamma and the bias are the static fit's,
+offset, and per release a release-time and an initial-angle correction (the hold is fitted
+with the swing); gamma and the bias are the static fit's,
 alpha and beta are refined with the static fit as a Gaussian prior (so its uncertainty
 propagates).  The model is integrated by the kernels (dipteran.simulate) half-swing by
 half-swing: between turning points sgn(omega) is constant, so the Coulomb moment and the bias
@@ -23,7 +24,8 @@ M0 sin(Omega T + phi) with Omega -> 0 and phi = +-pi/2.  At a turning point wher
 
 Uncertainty: standard errors from the covariance (lmfit; static readings carry their own
 uncertainty, so the static covariance is not rescaled; the release residuals' sigma is
-estimated, so theirs is) and from a bootstrap of n_boot refits (static: readings resampled;
+estimated, so theirs is, and inflated by the AR(1) factor of their lag-1 autocorrelation:
+`_ar1_inflation`) and from a bootstrap of n_boot refits (static: readings resampled;
 releases: each release's residuals resampled onto its fitted curve).
 """
 from __future__ import annotations
@@ -155,8 +157,9 @@ def release_model(p: Params, bias: float, mu: float, theta0: float, T) -> np.nda
 
 @dataclass(frozen=True)
 class ReleaseData:
-    """A processed release, ready to fit: T from the detected release, measured theta, the
-    measured angle of the hold, and the noise sigma."""
+    """A processed release, ready to fit: T from the detected release (the hold at T < 0
+    included: it measures the initial angle), measured theta, the measured mean angle of the
+    hold (the start value of the fitted correction dth), and the noise sigma."""
 
     T: np.ndarray
     theta: np.ndarray
@@ -174,6 +177,7 @@ def _dynamic_params(releases, static, kappa0, xi0, mu0):
     ps.add("delta_cam", 0.0, min=-0.5, max=0.5)
     for i, _ in enumerate(releases):
         ps.add(f"tau_{i}", 0.0, min=-2.0, max=2.0)
+        ps.add(f"dth_{i}", 0.0, min=-0.1, max=0.1)
     return ps
 
 
@@ -190,7 +194,7 @@ def fit_releases(releases: list[ReleaseData], static: dict, prior_cov, kappa0=1.
 
     def model(v, r: ReleaseData, i):
         p = base.replace(alpha=v["alpha"], beta=v["beta"], kappa=v["kappa"], xi=v["xi"])
-        return release_model(p, bias, v["mu"], r.theta_hold - v["delta_cam"],
+        return release_model(p, bias, v["mu"], r.theta_hold + v[f"dth_{i}"] - v["delta_cam"],
                              r.T - v[f"tau_{i}"]) + v["delta_cam"]
 
     def run(rels, start):
@@ -209,6 +213,10 @@ def fit_releases(releases: list[ReleaseData], static: dict, prior_cov, kappa0=1.
         cost = [np.sum((r.theta - model({**v0, f"tau_{i}": tau}, r, i)) ** 2) for tau in taus]
         start[f"tau_{i}"].value = float(taus[int(np.argmin(cost))])
     res = run(releases, start)
+    inflate = _ar1_inflation(res.residual, [r.T.size for r in releases])
+    for n in res.params:
+        if res.params[n].stderr is not None:
+            res.params[n].stderr *= inflate
     boot = {}
     if n_boot:
         rng = np.random.default_rng(seed)
@@ -221,6 +229,21 @@ def fit_releases(releases: list[ReleaseData], static: dict, prior_cov, kappa0=1.
             draws.append([run(new, res.params).params[n].value for n in DYNAMIC_NAMES])
         boot = dict(zip(DYNAMIC_NAMES, np.std(draws, axis=0, ddof=1)))
     return _fit(res, DYNAMIC_NAMES, boot)
+
+
+def _ar1_inflation(residual, sizes) -> float:
+    """sqrt((1 + rho)/(1 - rho)), rho the pooled lag-1 autocorrelation of the residuals of
+    each release: frame-to-frame correlated errors (quantisation near turning points and at
+    rest, imperfect drift removal) carry fewer independent samples than frames (AR(1))."""
+    num = den = 0.0
+    start = 0
+    for n in sizes:
+        r = residual[start:start + n]
+        start += n
+        num += float(np.sum(r[1:] * r[:-1]))
+        den += float(np.sum(r * r))
+    rho = min(max(num / den, 0.0), 0.95) if den > 0 else 0.0
+    return float(np.sqrt((1 + rho) / (1 - rho)))
 
 
 def static_covariance(fit: Fit, names=REFINED) -> np.ndarray:

@@ -38,8 +38,9 @@ HOLD_MIN, TAIL_MIN = 10, 40
 
 @dataclass
 class Release:
-    """A processed free release: the cleaned record from the release on, its cycles, and
-    what was discarded (counts by reason)."""
+    """A processed free release: the cleaned record (hold included, drift removed), the
+    release time and the hold's mean angle, its cycles, and what was discarded (counts by
+    reason)."""
 
     name: str
     t: np.ndarray
@@ -60,14 +61,16 @@ def noise_sigma(y) -> float:
 
 
 def clipped(y, resolution: float) -> np.ndarray:
-    """Samples in runs (>= 2) at the record's maximum or minimum: a saturated tracker."""
+    """Samples in runs (>= 2) at the record's maximum or minimum: a saturated tracker.  A run
+    that starts the record (the hold) or ends it (stuck at rest) is motionless, not clipped."""
     y = np.asarray(y, float)
     bad = np.zeros(y.size, bool)
     for ext in (y.max(), y.min()):
         at = np.abs(y - ext) <= resolution / 2
-        run = at & (np.r_[at[1:], False] | np.r_[False, at[:-1]])
-        if run.sum() >= 2:
-            bad |= run
+        edges = np.diff(np.r_[0, at.astype(int), 0])
+        for i, j in zip(np.nonzero(edges == 1)[0], np.nonzero(edges == -1)[0]):
+            if j - i >= 2 and i > 0 and j < y.size:
+                bad[i:j] = True
     return bad
 
 
@@ -173,8 +176,7 @@ def release(name, T, theta, resolution, saddle=0.0) -> Release:
     theta = theta - drift * T
     t_rel = float(T[start - 1])
     th_rel = float(np.mean(theta[:start]))
-    keep = T >= t_rel
-    disc["hold samples (before the release)"] = int(np.sum(~keep))
+    keep = T >= t_rel              # turning points after the release; the record keeps the hold
     Tr, yr = T[keep], theta[keep]
     tp, yp, sg, near_gap = turning_points(Tr, yr, noise, dt_med)
     disc["cycles with a turning point next to a gap"] = 0
@@ -202,7 +204,7 @@ def release(name, T, theta, resolution, saddle=0.0) -> Release:
         A = inwell["amplitude"].to_numpy()
         checks["log_decrement"] = float(np.mean(np.log(A[:-1] / A[1:])))
         checks["amplitude_loss_per_cycle"] = float(-np.polyfit(np.arange(A.size), A, 1)[0])
-    return Release(name, Tr, yr, t_rel, th_rel, noise, drift, cycles, checks, disc)
+    return Release(name, T, theta, t_rel, th_rel, noise, drift, cycles, checks, disc)
 
 
 @dataclass(frozen=True)

@@ -69,7 +69,8 @@ def run(cfg: dict, out: dict):
                 _damper(ax, P[wing], P["C"], 9.0 if wing == "B" else -9.0, "C1")
                 ax.plot(*P[tip], "o", color="C3", ms=8)
             for name in ("O", "A", "B", "C"):
-                ax.plot(*P[name], "ko", ms=3)
+                if not (name in "AB" and np.allclose(P[name], P["m" + name])):
+                    ax.plot(*P[name], "ko", ms=3)     # (a mass at d = a hides A, B)
                 ax.annotate(name, P[name], textcoords="offset points", xytext=(4, 3), fontsize=8)
             ax.annotate("m", P["mB"], textcoords="offset points", xytext=(6, -10), fontsize=8,
                         color="C3")

@@ -11,6 +11,7 @@ import pandas as pd
 
 from dipteran.experiment import identify
 from dipteran.pipeline import plotting
+from dipteran.pipeline.figure_checks import INTENDED
 
 SECTION = "Section 6: experimental validation"
 
@@ -47,18 +48,20 @@ def run(cfg: dict, out: dict):
             ax.plot(th, curve, color=color, lw=1.0, label=f"fitted, approached {name}")
             frames.append(plotting.tidy("a", f"theory:fitted:{name}", th, curve))
             d = st[st["direction"] == s] if (st["direction"] != 0).any() else st
-            ax.errorbar(d["theta"], d["moment"], yerr=d["u_moment"], xerr=d["u_theta"], fmt="o",
-                        ms=3, color=color, elinewidth=0.8, capsize=1.5,
-                        label=f"{label(meta)}, {name}")
+            # up and down readings differ by twice the friction: they overlap on purpose
+            eb = ax.errorbar(d["theta"], d["moment"], yerr=d["u_moment"], xerr=d["u_theta"],
+                             fmt="o", ms=3, color=color, elinewidth=0.8, capsize=0,
+                             label=f"{label(meta)}, {name}")
+            eb.lines[0].set_gid(INTENDED)
             r = (d["moment"] - identify.static_model(d["theta"], d["direction"], v)) / d["u_moment"]
-            axr.plot(d["theta"], r, "o", ms=3, color=color)
+            axr.plot(d["theta"], r, "o", ms=3, color=color, gid=INTENDED)
             frames += [plotting.tidy("a", f"data:{name}", d["theta"], d["moment"], d["u_moment"]),
                        plotting.tidy("b", f"residual:{name}", d["theta"], r)]
             if (st["direction"] == 0).all():
                 break
         axr.axhline(0, color="0.5", lw=0.6)
         ax.set(ylabel=r"$M_s$ (units of $2kl^2$)",
-               title=f"{label(meta)}: " + ", ".join(
+               title=f"{label(meta)}\nfitted " + ", ".join(
                    f"{n} = {v[n]:.4g}" for n in ("alpha", "beta", "gamma", "sigma")))
         axr.set(xlabel=r"$\theta$ (rad)", ylabel="residual / u", xlim=(-np.pi, np.pi))
         ax.legend(fontsize=6, loc="upper left")

@@ -15,6 +15,7 @@ from dipteran.core.params import Params
 from dipteran.figures.fig22 import fitted_values, label
 from dipteran.free.conservative import period
 from dipteran.pipeline import plotting
+from dipteran.pipeline.figure_checks import INTENDED
 from dipteran.statics.landscape import equilibria, potential
 
 SECTION = "Section 6: experimental validation"
@@ -65,8 +66,9 @@ def run(cfg: dict, out: dict):
             c = cyc[cyc["release"] == r]
             for kind, marker in (("in-well", "o"), ("cross-well", "s")):
                 ck = c[c["kind"] == kind]
+                # releases share one backbone: their cycles coincide on purpose
                 ax.plot(ck["frequency"], ck["amplitude"], marker, ms=3, color=f"C{i}", mfc="none",
-                        label=f"{r} ({kind})" if len(ck) else None)
+                        label=f"{r} ({kind})" if len(ck) else None, gid=INTENDED)
                 frames.append(plotting.tidy("a", f"data:{r}:{kind}", ck["frequency"],
                                             ck["amplitude"]))
         ax.set(xlabel=r"frequency $\Omega$ (units of $\omega_n$)",
@@ -76,13 +78,12 @@ def run(cfg: dict, out: dict):
         plotting.panel_letter(ax, "a")
         for axh, r, letter in zip(hist, shown, "bcd"):
             x = pred[(pred["data_set"] == "release") & (pred["key"] == r)]
-            axh.plot(x["x"], x["observed"], ".", ms=1.5, color="C0", label=label(meta))
-            axh.plot(x["x"], x["predicted"], "-", lw=0.8, color="C3",
-                     label="fitted model (kernels, Coulomb friction)")
+            axh.plot(x["x"], x["observed"], ".", ms=1.5, color="C0")
+            axh.plot(x["x"], x["predicted"], "-", lw=0.8, color="C3")
             frames += [plotting.tidy(letter, f"data:{r}", x["x"], x["observed"]),
                        plotting.tidy(letter, f"model:{r}", x["x"], x["predicted"])]
-            axh.set(xlabel=r"$T$ after the release", ylabel=r"$\theta$ (rad)", title=r)
-            axh.legend(fontsize=6, loc="upper right")
+            axh.set(xlabel=r"$T$ after the release", ylabel=r"$\theta$ (rad)")
+            axh.set_title(f"{r}: data (dots), fitted model (line)", fontsize=7)
             plotting.panel_letter(axh, letter)
         fig.tight_layout()
         plotting.save_figure(fig, out["png"], out["svg"])

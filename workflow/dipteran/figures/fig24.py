@@ -12,6 +12,7 @@ import pandas as pd
 
 from dipteran.figures.fig22 import label
 from dipteran.pipeline import plotting
+from dipteran.pipeline.figure_checks import INTENDED
 
 SECTION = "Section 6: experimental validation"
 
@@ -36,25 +37,29 @@ def run(cfg: dict, out: dict):
     br = th[th["point"] == "branch"]
     frames = []
     with plotting.style():
-        fig, ax = plt.subplots(figsize=(6.4, 4.6))
-        w, a, st = br["Omega"].to_numpy(), br["amplitude"].to_numpy(), br["stable"].to_numpy()
-        cuts = np.r_[0, np.nonzero(st[1:] != st[:-1])[0] + 1, st.size]
+        fig, ax = plt.subplots(figsize=(8.4, 4.6))
         labelled = set()
-        for i, j in zip(cuts[:-1], cuts[1:]):     # runs of equal stability, joined end to end
-            name = "stable" if st[i] else "unstable"
-            ax.plot(w[i:j + 1], a[i:j + 1], color="0.2", ls="-" if st[i] else "--", lw=1.0,
-                    label=None if name in labelled else f"theory, fitted model: {name}")
-            labelled.add(name)
-        for stable, name in ((True, "stable"), (False, "unstable")):
-            frames.append(plotting.tidy("b", f"theory:{name}", w, np.where(st == stable, a, np.nan)))
+        for k, b in br.groupby("branch"):
+            w, a, st = b["Omega"].to_numpy(), b["amplitude"].to_numpy(), b["stable"].to_numpy()
+            cuts = np.r_[0, np.nonzero(st[1:] != st[:-1])[0] + 1, st.size]
+            for i, j in zip(cuts[:-1], cuts[1:]):     # runs of equal stability, joined end to end
+                name = "stable" if st[i] else "unstable"
+                ax.plot(w[i:j + 1], a[i:j + 1], color="0.2", ls="-" if st[i] else "--", lw=1.0,
+                        label=None if name in labelled else f"theory, fitted model: {name}")
+                labelled.add(name)
+            for stable, name in ((True, "stable"), (False, "unstable")):
+                frames.append(plotting.tidy("b", f"theory:{name}:branch{k}", w,
+                                            np.where(st == stable, a, np.nan)))
         folds = th[th["point"] == "fold"]
         ax.plot(folds["Omega"], folds["amplitude"], "x", color="k", ms=6, label="folds (theory)")
         frames.append(plotting.tidy("b", "theory:fold", folds["Omega"], folds["amplitude"]))
         for direction, marker, color in (("up", "^", "C0"), ("down", "v", "C3")):
             s = sw[sw["direction"] == direction]
-            ax.errorbar(s["Omega"], s["amplitude"], yerr=s["u_amplitude"], fmt=marker, ms=4,
-                        mfc="none", color=color, elinewidth=0.6,
-                        label=f"{label(meta)}, sweep {direction}")
+            # the two sweeps coincide where the response is unique: drawn on purpose
+            eb = ax.errorbar(s["Omega"], s["amplitude"], yerr=s["u_amplitude"], fmt=marker, ms=4,
+                             mfc="none", color=color, elinewidth=0.6, capsize=0,
+                             label=f"{label(meta)}, sweep {direction}")
+            eb.lines[0].set_gid(INTENDED)
             frames.append(plotting.tidy("b", f"data:{direction}", s["Omega"], s["amplitude"],
                                         s["u_amplitude"]))
         for letter, (x, y) in jump_points(sw).items():
@@ -64,7 +69,7 @@ def run(cfg: dict, out: dict):
         M0 = float(th["M0"].iloc[0])
         ax.set(xlabel=r"$\Omega_0$", ylabel=r"amplitude (half peak-to-peak, rad)",
                title=f"{label(meta)}: forced response, $M_0$ = {M0:.4g} (fitted units)")
-        ax.legend(fontsize=6, loc="upper left")
+        ax.legend(fontsize=6, loc="upper left", bbox_to_anchor=(1.02, 1.0))
         plotting.panel_letter(ax, "b")
         fig.tight_layout()
         plotting.save_figure(fig, out["png"], out["svg"])

@@ -1,0 +1,162 @@
+"""Figures 1, 22-24 and the bench pipeline: built from the shipped SYNTHETIC data into a scratch
+folder; the numbers behind each figure checked against independent oracles (the geometry and
+the moment typed by hand, the unit conversion by hand, the linear frequency sqrt(K/kappa))."""
+import math
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import pytest
+import yaml
+
+from dipteran import figures
+from dipteran.experiment import bench, formats
+from dipteran.experiment.prototype import Prototype
+from dipteran.pipeline import config
+
+from oracles import K, M, theta3
+
+REPO = Path(__file__).resolve().parents[2]
+DATA = REPO / "data" / "experimental"
+FAST = {"seed": 1, "static_bootstrap": 5, "release_bootstrap": 0, "release_window": 20.0,
+        "continuation_ds_max": 0.04}
+
+
+@pytest.fixture(scope="module")
+def built(tmp_path_factory):
+    """Process and fit the shipped data, then build figs 1, 22-24 from those tables."""
+    tmp = tmp_path_factory.mktemp("bench")
+    processed = {n: tmp / f"{n}.csv" for n in formats.PROCESSED} | {"meta": tmp / "meta.json"}
+    bench.process(DATA, processed)
+    fitted = {n: tmp / f"{n}.csv" for n in ("fit", "theory", "predictions", "residuals")}
+    bench.fit(processed, FAST, fitted)
+    cfg = config.load(REPO / "config" / "config.yaml", REPO / "config" / "schema.yaml")["figures"]
+    paths = {"static": processed["static"], "cycles": processed["cycles"],
+             "sweeps": processed["sweeps"], "meta": processed["meta"],
+             "predictions": fitted["predictions"], "fit": fitted["fit"],
+             "theory": fitted["theory"]}
+    out = {}
+    for name in ("fig01", "fig22", "fig23", "fig24"):
+        block = dict(cfg[name])
+        if "inputs" in block:
+            block["inputs"] = {k: str(paths[k]) for k in block["inputs"]}
+        files = {k: tmp / f"{name}.{k}" for k in ("png", "svg", "csv")}
+        figures.run(name, block, files)
+        out[name] = (block, pd.read_csv(files["csv"]), files)
+    return out, processed, fitted
+
+
+def test_fig01_spring_length_and_mass_radius_by_hand(built):
+    out, _, _ = built
+    cfg, t, _ = out["fig01"]
+    pr = Prototype()
+    for letter, th in zip("abc", cfg["angles"]):
+        L = t[(t.panel == letter) & (t.series == "spring_length")]["y"].iloc[0]
+        a, b = pr.a * 1e3, pr.b * 1e3
+        assert L == pytest.approx(math.sqrt(a * a + b * b - 2 * a * b * math.cos(th)))
+        m = t[(t.panel == letter) & (t.series == "mB")]
+        assert math.hypot(m["x"].iloc[0], m["y"].iloc[0]) == pytest.approx(pr.d * 1e3)
+
+
+def test_fig22_data_are_the_shipped_readings_converted_by_hand(built):
+    out, _, _ = built
+    _, t, _ = out["fig22"]
+    raw = pd.read_csv(DATA / "static_moment.csv")
+    up = raw[raw["approach"] == "up"]
+    d = t[(t.panel == "a") & (t.series == "data:up")]
+    # oracle: deg -> rad and N mm / (2 k l^2) with 2 k l^2 = 2 * 40 N/m * (0.1 m)^2 = 0.8 N m
+    np.testing.assert_allclose(d["x"], np.radians(up["angle_deg"]), rtol=1e-9)
+    np.testing.assert_allclose(d["y"], up["moment_Nmm"] * 1e-3 / 0.8, rtol=1e-9)
+
+
+def test_fig22_nominal_theory_is_the_hand_typed_moment(built):
+    out, _, _ = built
+    _, t, _ = out["fig22"]
+    n = t[t.series == "theory:nominal"]
+    gamma = 0.015 * 9.81 * 0.1 / (40.0 * 0.1**2)
+    # (x is stored to 10 digits: sin(x) at the stored +-pi is 4e-10, hence atol)
+    np.testing.assert_allclose(n["y"], M(n["x"].to_numpy(), 1.0, 1.5, gamma), atol=1e-9)
+
+
+def test_fig23_in_well_backbone_starts_at_the_linear_frequency(built):
+    out, _, fitted = built
+    _, t, _ = out["fig23"]
+    b = t[t.series == "backbone:nominal:in-well"].sort_values("y")
+    gamma = 0.015 * 9.81 * 0.1 / (40.0 * 0.1**2)
+    w0 = math.sqrt(K(theta3(1.0, 1.5, gamma), 1.0, 1.5, gamma) / 1.0)   # oracle: sqrt(K/kappa)
+    assert b["x"].iloc[0] == pytest.approx(w0, rel=5e-3)
+    assert (np.diff(b["x"].to_numpy()) < 0).all()       # softening: frequency falls with amplitude
+
+
+def test_fig24_jump_points_follow_the_papers_text(built):
+    out, processed, _ = built
+    _, t, files = out["fig24"]
+    sw = pd.read_csv(processed["sweeps"])
+    jump = {s.split(":")[1]: (x, y) for s, x, y in zip(t.series, t.x, t.y) if s.startswith("jump:")}
+    assert set(jump) == set("ABCDEF")
+    assert jump["A"][0] == sw[sw.direction == "down"]["Omega"].max()     # down sweep starts at A
+    assert jump["E"][0] == sw[sw.direction == "up"]["Omega"].min()       # up sweep starts at E
+    assert jump["C"][1] > jump["D"][1] and jump["B"][1] > jump["F"][1]   # C -> D down, F -> B up
+    assert jump["D"][0] < jump["C"][0] and jump["B"][0] > jump["F"][0]
+
+
+def test_every_figure_and_table_says_synthetic(built):
+    out, _, fitted = built
+    for name in ("fig22", "fig23", "fig24"):
+        assert "SYNTHETIC" in out[name][2]["svg"].read_text(), name
+    for f in fitted.values():
+        assert pd.read_csv(f)["synthetic"].all()
+
+
+def test_residual_table_has_every_data_set(built):
+    _, _, fitted = built
+    r = pd.read_csv(fitted["residuals"])
+    assert {"static moment", "sweep up", "sweep down"} <= set(r["data_set"])
+    assert (r["data_set"].str.startswith("release")).sum() == 4
+    assert (r.loc[r.model == "fitted", "r2"] > 0.9).all()
+
+
+def _users_copy(tmp_path):
+    """The README's example: the shipped folder with renamed columns and other units."""
+    dst = tmp_path / "mine"
+    shutil.copytree(DATA, dst)
+    for stem in ("release_p060deg", "release_p100deg", "release_p150deg", "release_m120deg"):
+        t = pd.read_csv(dst / f"{stem}.csv")
+        pd.DataFrame({"zeit_s": t["t_ms"] / 1e3, "winkel_rad": np.radians(t["theta_deg"])}).to_csv(
+            dst / f"{stem}.csv", index=False, float_format="%.12g")
+        meta = yaml.safe_load((dst / f"{stem}.yaml").read_text())
+        meta["units"] = {"time": "s", "angle": "rad"}
+        meta["columns"] = {"time": "zeit_s", "angle": "winkel_rad"}
+        meta["instrument"]["resolution"] = {"angle": math.radians(0.1)}
+        (dst / f"{stem}.yaml").write_text(yaml.safe_dump(meta))
+    return dst
+
+
+def test_users_folder_with_renamed_columns_and_other_units_processes_the_same(tmp_path):
+    mine = _users_copy(tmp_path)
+    a = {n: tmp_path / f"a_{n}.csv" for n in formats.PROCESSED} | {"meta": tmp_path / "a.json"}
+    b = {n: tmp_path / f"b_{n}.csv" for n in formats.PROCESSED} | {"meta": tmp_path / "b.json"}
+    bench.process(DATA, a)
+    bench.process(mine, b)
+    for n in ("cycles", "release_info"):
+        x, y = pd.read_csv(a[n]), pd.read_csv(b[n])
+        num = x.select_dtypes("number").columns
+        np.testing.assert_allclose(y[num], x[num], rtol=1e-6, atol=1e-9)
+
+
+@pytest.mark.slow
+def test_snakemake_stops_on_a_bad_file_before_any_job(tmp_path):
+    mine = _users_copy(tmp_path)
+    lines = (mine / "static_moment.csv").read_text().splitlines()
+    lines[4] = lines[4].replace(lines[4].split(",")[1], "abc", 1)
+    (mine / "static_moment.csv").write_text("\n".join(lines) + "\n")
+    run = subprocess.run([str(Path(sys.executable).with_name("snakemake")), "-n", "--cores", "1",
+                          "--config", f"experimental_dir={mine}"], cwd=REPO,
+                         capture_output=True, text=True, timeout=300)
+    assert run.returncode != 0
+    text = run.stdout + run.stderr
+    assert "static_moment.csv, line 5, column 'moment_Nmm'" in text, text[-2000:]
+    assert "expected" in text and "Job " not in text
