@@ -42,6 +42,25 @@ def damping(th, al, be, xi, lib=np):
     return 2 * xi * (al * be * lib.sin(th)) ** 2 / Dsq(th, al, be, lib)
 
 
+#: the figure CSVs keep 10 significant digits (plotting.FLOAT_FORMAT "%.10g"): a stored number
+#: is the true one to within half a unit of its 10th digit, at most a relative 5e-10 (1.000..)
+CSV_REL = 5e-10
+
+
+def rounding_bound(f, *args, stored):
+    """How far f can move when its arguments at the positions `stored` are CSV numbers: the sum
+    of |df/dx_i| |x_i| CSV_REL (central differences), doubled for the second-order rest. Add it
+    to an oracle's tolerance wherever the oracle is evaluated at stored numbers."""
+    args = [np.asarray(a, dtype=float) for a in args]
+    total = 0.0
+    for i in stored:
+        h = np.maximum(np.abs(args[i]), 1e-3) * 1e-7
+        up, dn = list(args), list(args)
+        up[i], dn[i] = args[i] + h, args[i] - h
+        total = total + np.abs((f(*up) - f(*dn)) / (2 * h)) * np.abs(args[i]) * CSV_REL
+    return 2 * total
+
+
 def theta3(al, be, ga=0.0):
     ab = al * be
     return math.acos((al**2 + be**2 - (ab / (ab + ga)) ** 2) / (2 * ab))

@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 from scipy.optimize import brentq
 
-from oracles import K, M, build, rows
+from oracles import CSV_REL, K, M, build, rounding_bound, rows
 
 FIGS = ["fig03", "fig06", "fig07", "fig08", "fig09", "fig10", "fig11", "ext_region_map"]
 
@@ -33,12 +33,15 @@ def test_fig06_pitchforks_and_branches(built):
         letter, ga = panel["letters"][1], panel["gamma"]
         pf = rows(t, letter, "pitchfork:")
         assert len(pf) >= 1
-        for _, r in pf.iterrows():
-            assert abs(K(r.y, r.x, beta, ga)) < 1e-10 and abs(M(r.y, r.x, beta, ga)) < 1e-12
+        for _, r in pf.iterrows():       # (theta, alpha) stored: rounding_bound widens
+            tol = lambda f: rounding_bound(f, r.y, r.x, beta, ga, stored=(0, 1))
+            assert abs(K(r.y, r.x, beta, ga)) < 1e-10 + tol(K)
+            assert abs(M(r.y, r.x, beta, ga)) < 1e-12 + tol(M)
             assert "supercritical" in r.series
         th3 = rows(t, letter, "theta3:center").dropna(subset=["y"])
         assert len(th3) > 10
-        assert np.max(np.abs(M(th3.y, th3.x, beta, ga))) < 1e-12
+        assert np.all(np.abs(M(th3.y, th3.x, beta, ga))
+                      < 1e-12 + rounding_bound(M, th3.y, th3.x, beta, ga, stored=(0, 1)))
         assert np.all(K(th3.y, th3.x, beta, ga) > 0)
 
 
@@ -49,7 +52,10 @@ def test_fig07_stiffness_curves(built):
         letter, ga = panel["letters"][1], panel["gamma"]
         for a in cfg["alpha_curves"]:
             r = t[(t.panel == letter) & (t.series == f"alpha={a:g}")]
-            assert np.allclose(r.y, K(r.x, a, cfg["beta"], ga), rtol=1e-10, atol=1e-12)
+            k = K(r.x, a, cfg["beta"], ga)
+            tol = 1e-12 + CSV_REL * np.abs(k) + rounding_bound(K, r.x, a, cfg["beta"], ga,
+                                                                stored=(0,))
+            assert np.all(np.abs(r.y - k) <= tol)
 
 
 @pytest.mark.slow
@@ -60,8 +66,10 @@ def test_fig08_every_stored_point_has_zero_stiffness(built):
     b = t[t.series.str.contains("branch")]
     ga = np.where(b.panel == "a", b.z, b.series.str.extract(r"gamma=([-\d.e]+):", expand=False)
                   .astype(float))
-    k = K(b.x.to_numpy(), b.y.to_numpy(), cfg["beta"], ga)
-    assert len(b) > 5000 and np.max(np.abs(k)) <= 1e-12
+    args = (b.x.to_numpy(), b.y.to_numpy(), cfg["beta"], ga)
+    k = K(*args)
+    assert len(b) > 5000
+    assert np.all(np.abs(k) <= 1e-12 + rounding_bound(K, *args, stored=(0, 1, 3)))
 
 
 @pytest.mark.slow
@@ -83,7 +91,8 @@ def test_fig10_sets_and_regions(built):
     for letter, ga in zip("cd", cfg["plane_gammas"]):
         for name, th in (("B1:", 0.0), ("B2:", np.pi)):
             r = rows(t, letter, name)
-            assert np.max(np.abs(K(th, r.x, r.y, ga))) <= 1e-12
+            assert np.all(np.abs(K(th, r.x, r.y, ga))
+                          <= 1e-12 + rounding_bound(K, th, r.x, r.y, ga, stored=(1, 2)))
         # away from the sets (where floats cannot tell): in IV theta_3 exists (M changes sign
         # on (0, pi)); in I theta = pi is a center (test_regions counts all of them)
         # the run rows (x = first alpha, y = beta, z = last alpha) expanded to grid cells
@@ -91,7 +100,7 @@ def test_fig10_sets_and_regions(built):
                             cfg["alpha_plane"]["n"])
         cells = {}
         for _, r in t[(t.panel == letter) & t.series.str.startswith("region:")].iterrows():
-            a = alpha[(alpha >= r.x) & (alpha <= r.z)]
+            a = alpha[(alpha >= r.x * (1 - 2 * CSV_REL)) & (alpha <= r.z * (1 + 2 * CSV_REL))]
             cells.setdefault(r.series, []).append(np.c_[a, np.full(len(a), r.y)])
         assert sum(len(c) for v in cells.values() for c in v) == alpha.size * cfg["beta_plane"]["n"]
         far = lambda c: c[(np.abs(K(0.0, c[:, 0], c[:, 1], ga)) > 1e-6)

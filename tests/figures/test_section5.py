@@ -10,7 +10,7 @@ import pytest
 from scipy.integrate import solve_ivp
 from scipy.optimize import brentq
 
-from oracles import K, M, PEN, build, rows, theta3
+from oracles import CSV_REL, K, M, PEN, build, rounding_bound, rows, theta3
 from dipteran.pipeline import config
 from dipteran.figures.ext_elliptic_error import table
 
@@ -23,8 +23,11 @@ def built(tmp_path_factory):
 
 
 def curve_energy(r, V, kappa):
+    """(H at the stored points, the stored energy, the tolerance that CSV rounding allows)."""
     ok = np.isfinite(r.y)
-    return kappa * r.y[ok] ** 2 / 2 + V(r.x[ok]), r.z[ok]
+    x, y, z = r.x[ok].to_numpy(), r.y[ok].to_numpy(), r.z[ok].to_numpy()
+    H = lambda x, y: kappa * y**2 / 2 + V(x)
+    return H(x, y), z, 1e-12 + CSV_REL * np.abs(z) + rounding_bound(H, x, y, stored=(0, 1))
 
 
 @pytest.mark.slow
@@ -36,11 +39,12 @@ def test_fig05_orbits_are_level_sets_and_separatrices_pass_the_saddles(built):
         V = lambda th: PEN(th, al, be, ga)
         for family in ("small", "middle", "separatrix", "large"):
             for _, r in rows(t, letter, family).groupby("series"):
-                H, z = curve_energy(r, V, ka)
-                assert np.allclose(H, z, atol=1e-12, rtol=0)
+                H, z, tol = curve_energy(r, V, ka)
+                assert np.all(np.abs(H - z) <= tol)
         seps = sorted({float(x.split("=")[1]) for x in rows(t, letter, "separatrix").series})
         saddles = [th for th in (0.0, np.pi) if (al == be and th == 0.0) or K(th, al, be, ga) < 0]
-        assert np.allclose(seps, sorted({round(V(th), 12) for th in saddles}), atol=1e-12)
+        assert np.allclose(seps, sorted({round(V(th), 12) for th in saddles}), atol=1e-12,
+                           rtol=CSV_REL)
 
 
 @pytest.mark.slow
@@ -49,8 +53,9 @@ def test_fig12_full_model_conserves_the_oracle_energy(built):
     al, be, ga, ka = cfg["alpha"], cfg["beta"], cfg["gamma"], cfg["kappa"]
     for th0, w0 in cfg["initial"]:
         r = rows(t, "a", f"full:{th0:g},{w0:g}")
-        H = ka * r.z ** 2 / 2 + PEN(r.y, al, be, ga)
-        assert np.max(np.abs(H - (ka * w0**2 / 2 + PEN(th0, al, be, ga)))) < 1e-10
+        energy = lambda th, w: ka * w**2 / 2 + PEN(th, al, be, ga)
+        tol = 1e-10 + rounding_bound(energy, r.y, r.z, stored=(0, 1))
+        assert np.all(np.abs(energy(r.y, r.z) - energy(th0, w0)) < tol)
 
 
 @pytest.mark.slow
@@ -64,8 +69,10 @@ def test_fig13_frequency_is_sqrt_of_stiffness(built):
             r = r.dropna(subset=["y"])
             # theta = pi is a center only for alpha + beta < 1 (gamma = 0)
             assert (len(r) == 0) if (letter == "b" and beta >= 1) else (len(r) > 5), (letter, beta)
+            Omega = lambda a: np.sqrt(K(where(a, beta), a, beta, ga) / ka)
             for a, W in zip(r.x[::37], r.y[::37]):
-                assert W == pytest.approx(math.sqrt(K(where(a, beta), a, beta, ga) / ka), rel=1e-9)
+                tol = 1e-9 * W + CSV_REL * W + rounding_bound(Omega, a, stored=(0,))
+                assert abs(W - Omega(a)) <= tol
 
 
 def parts_alpha(cfg):
@@ -93,7 +100,8 @@ def test_fig14_backbones_against_integration(built):
             inwell = rows(t, la, f"{tag}:in-well")
             center = 0.0 if K(0.0, al, be, ga) > 0 else (np.pi if K(np.pi, al, be, ga) > 0
                                                        else theta3(al, be, ga))
-            assert inwell.x.iloc[0] == pytest.approx(math.sqrt(K(center, al, be, ga) / ka), rel=1e-9)
+            assert inwell.x.iloc[0] == pytest.approx(math.sqrt(K(center, al, be, ga) / ka),
+                                                     rel=1e-9 + CSV_REL)
             assert inwell.y.iloc[0] == 0.0
             # an orbit in the middle of the branch: start at its right turning point
             i = len(inwell) // 2
@@ -104,7 +112,7 @@ def test_fig14_backbones_against_integration(built):
             hi = brentq(lambda x: PEN(x, al, be, ga) - H, hi - 1e-3, hi, xtol=1e-15)
             assert ode_frequency(al, be, ga, ka, hi, 0.0, False) == pytest.approx(W, rel=1e-8)
             rot = rows(t, la, f"{tag}:rotation")
-            assert np.all(rot.y == np.pi)
+            assert np.allclose(rot.y, np.pi, rtol=CSV_REL, atol=0)
             H, W = rot.z.iloc[-1], rot.x.iloc[-1]
             top = max(PEN(0.0, al, be, ga), PEN(np.pi, al, be, ga))
             th_top = 0.0 if PEN(0.0, al, be, ga) >= PEN(np.pi, al, be, ga) else np.pi
@@ -116,35 +124,40 @@ def test_fig14_backbones_against_integration(built):
                 pr = rows(t, la, f"as printed, Eqs. (37)-(41):{tag}")
                 exact = rows(t, la, f"{tag}:in-well").iloc[1:]
                 merged = pr.merge(exact, on="z")      # same energies
+                merged = merged[merged.x_y > 0]       # the exact branch ends at Omega = 0
                 assert len(merged) > 3
                 # gamma = 0, kappa = 1: the printed frequency is twice the true one
-                assert np.allclose(merged.x_x, 2 * merged.x_y, rtol=1e-9)
-                assert np.allclose(merged.y_x, merged.y_y, rtol=1e-9)
+                assert np.allclose(merged.x_x, 2 * merged.x_y, rtol=1e-9 + 2 * CSV_REL)
+                assert np.allclose(merged.y_x, merged.y_y, rtol=1e-9 + 2 * CSV_REL)
 
 
 @pytest.mark.slow
 def test_fig16_18_20_orbits_are_level_sets_of_the_approximations(built):
     cfg, t = built["fig16"]
     th3 = theta3(cfg["alpha"], cfg["beta"], cfg["gamma"])
-    duffing = lambda th: -th3**2 * th**2 / 2 + th**4 / 4          # from (50): theta3^2 th - th^3
+    # from (50): theta3^2 th - th^3; the caption's H_3 puts the saddle 0 at level theta3^4/4
+    duffing = lambda th: -th3**2 * th**2 / 2 + th**4 / 4 + th3**4 / 4
     cfg18, t18 = built["fig18"]
     K0 = K(0.0, cfg18["alpha"], cfg18["beta"], cfg18["gamma"])
     pend = lambda th: K0 * (1 - np.cos(th))                        # (55) with K_1 = K(0)
-    soft = lambda th: K0 * th**2 / 2 - K0 * th**4 / (4 * np.pi**2)  # (60), K = -K(0)/pi^2
+    # (60) with K = -K(0)/pi^2; the caption's H_5 puts the separatrix (the barriers +-pi) at 0
+    soft = lambda th: K0 * th**2 / 2 - K0 * th**4 / (4 * np.pi**2) - K0 * np.pi**2 / 4
     for (c, tt), V in ((built["fig16"], duffing), (built["fig18"], pend), (built["fig20"], soft)):
         for family in ("small", "separatrix", "large"):
             for _, r in rows(tt, "b", family).groupby("series"):
-                H, z = curve_energy(r, V, c["kappa"])
-                assert np.allclose(H, z, atol=1e-12, rtol=0)
+                H, z, tol = curve_energy(r, V, c["kappa"])
+                assert np.all(np.abs(H - z) <= tol)
     # the printed homoclinic (52): omega^2 = theta^2 (1 - theta^2/(2 theta_3^2)), not the
     # separatrix omega^2 = theta^2 (theta_3^2 - theta^2/2) of (50) unless theta_3 = 1
     r = rows(t, "b", "as printed, Eq. (52)").dropna(subset=["x", "y"])
     assert len(r) > 100
-    assert np.allclose(r.y**2, r.x**2 * (1 - r.x**2 / (2 * th3**2)), atol=1e-12)
+    res52 = lambda x, y: y**2 - x**2 * (1 - x**2 / (2 * th3**2))
+    assert np.all(np.abs(res52(r.x, r.y)) <= 1e-12 + rounding_bound(res52, r.x, r.y, stored=(0, 1)))
     # the printed (62): omega = 2 - theta^2/2 on |theta| < 2
     r = rows(built["fig20"][1], "b", "as printed, Eq. (62)").dropna(subset=["x", "y"])
     assert len(r) > 100
-    assert np.allclose(np.abs(r.y), 2 - r.x**2 / 2, atol=1e-12)
+    res62 = lambda x, y: np.abs(y) - (2 - x**2 / 2)
+    assert np.all(np.abs(res62(r.x, r.y)) <= 1e-12 + rounding_bound(res62, r.x, r.y, stored=(0, 1)))
     assert np.max(np.abs(r.x)) < 2
 
 

@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 import yaml
 
-from oracles import build
+from oracles import build, rounding_bound
 from dipteran.pipeline import config
 from dipteran.pipeline.config import ConfigError
 
@@ -31,14 +31,17 @@ def test_fig15_surfaces_and_slices_solve_the_relation(built):
         for sheet in ("lower", "upper"):
             r = t[(t.panel == letter) & (t.series == f"surface:{sheet}")]
             assert len(r) > 500
-            assert np.max(np.abs(F(r.z, r.x, r.y, eps))) < 1e-8
+            tol = 1e-8 + rounding_bound(F, r.z, r.x, r.y, eps, stored=(0, 1, 2))
+            assert np.all(np.abs(F(r.z, r.x, r.y, eps)) < tol)
     for letter, eps in zip("efgh", cfg["epsilons"]):
         for xi in cfg["slices_xi"]:
             r = t[(t.panel == letter) & (t.series == f"derived:xi={xi:g}")]
-            assert np.max(np.abs(F(r.y, r.x, xi, eps))) < 1e-8
+            tol = 1e-8 + rounding_bound(F, r.y, r.x, xi, eps, stored=(0, 1))
+            assert np.all(np.abs(F(r.y, r.x, xi, eps)) < tol)
             pr = t[(t.panel == letter) & (t.series == f"printed47:xi={xi:g}")]
-            printed = ((1 - pr.x**2 + 0.75 * eps * pr.y**3) ** 2 + (2 * xi * pr.x) ** 2) * pr.y**2 - 1
-            assert np.max(np.abs(printed)) < 1e-8
+            P47 = lambda A, s: ((1 - s**2 + 0.75 * eps * A**3) ** 2 + (2 * xi * s) ** 2) * A**2 - 1
+            tol = 1e-8 + rounding_bound(P47, pr.y, pr.x, stored=(0, 1))
+            assert np.all(np.abs(P47(pr.y, pr.x)) < tol)
 
 
 @pytest.mark.slow
