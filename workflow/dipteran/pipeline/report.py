@@ -286,6 +286,9 @@ def build(figures: dict[str, str], caption_dir: Path, audit_csv: Path, derivatio
     extra_sections: (anchor, title, html body) appended before the audit table (e.g. the
     comparison of theory with bench data)."""
     audit = pd.read_csv(audit_csv, keep_default_na=False)
+    experiment = experiment_section(Path(audit_csv).parent)
+    if experiment:
+        extra_sections = [*extra_sections, experiment[:3]]
     figs = _figures(figures, caption_dir)
     paper = yaml.safe_load(Path(paper_figures).read_text()) if paper_figures else {}
     sections = notebook_sections(notebook_dir) if notebook_dir else {}
@@ -333,7 +336,53 @@ def build(figures: dict[str, str], caption_dir: Path, audit_csv: Path, derivatio
     write_text(out_html, _page(TITLE, body + table, script=True))
     if out_erratum is not None:
         write_text(out_erratum, _erratum_page(err))
-    write_text(out_md, _markdown(figs, audit, counts, paper, err, provenance))
+    write_text(out_md, _markdown(figs, audit, counts, paper, err, provenance,
+                                 experiment[3] if experiment else ()))
+
+
+# -- theory against experiment (tables written by workflow/rules/experiment.smk) -------------
+EXPERIMENT_ANCHOR, EXPERIMENT_TITLE = "experiment", "Theory against experiment"
+
+
+def experiment_section(tables_dir: Path):
+    """(anchor, title, html, markdown lines) of the bench comparison, read from
+    TABLES/experiment_residuals.csv and ../experiment/fit.csv; None if the bench rules did not
+    run.  Synthetic data are labelled SYNTHETIC in the heading and in every row."""
+    res_csv = Path(tables_dir) / "experiment_residuals.csv"
+    fit_csv = Path(tables_dir).parent / "experiment" / "fit.csv"
+    if not (res_csv.exists() and fit_csv.exists()):
+        return None
+    res, fit = pd.read_csv(res_csv), pd.read_csv(fit_csv)
+    synthetic = bool(res["synthetic"].any())
+    tag = "SYNTHETIC data (virtual prototype)" if synthetic else "bench data"
+    lead = (f"Residual statistics of every data set against the model ({tag}); the data "
+            "are SYNTHETIC: they exercise the pipeline and validate nothing about the paper."
+            if synthetic else f"Residual statistics of every data set against the model ({tag}).")
+    r_cols = ["data_set", "model", "n", "rmse", "r2", "chi2_dof"]
+    f_cols = ["data_set", "parameter", "value", "stderr_covariance", "stderr_bootstrap", "truth"]
+
+    def fmt(v):
+        return f"{v:.4g}" if isinstance(v, float) else str(v)
+
+    def table_html(frame, cols):
+        return ("<table><thead><tr>" + "".join(f"<th>{c}</th>" for c in cols) + "</tr></thead>"
+                "<tbody>" + "".join("<tr>" + "".join(f"<td>{html.escape(fmt(getattr(r, c)))}</td>"
+                                                     for c in cols) + "</tr>"
+                                    for r in frame.itertuples()) + "</tbody></table>")
+
+    def table_md(frame, cols):
+        return ["| " + " | ".join(cols) + " |", "|" + "---|" * len(cols)] + [
+            "| " + " | ".join(fmt(getattr(r, c)) for c in cols) + " |" for r in frame.itertuples()]
+
+    title = f"{EXPERIMENT_TITLE} ({'SYNTHETIC' if synthetic else 'bench'} data)"
+    body = (f"<p>{html.escape(lead)} RMSE in the units of system (10) (moment: 2kl²; angle: "
+            "rad), R², χ²/dof with each reading's uncertainty.</p>" + table_html(res, r_cols) +
+            "<h3>Fitted parameters (standard errors: covariance, bootstrap)</h3>" +
+            table_html(fit, f_cols))
+    md = [f"## {title}", "", lead, "", *table_md(res, r_cols), "",
+          "Fitted parameters (standard errors from the covariance and a bootstrap; `truth`: the "
+          "virtual prototype's value, SYNTHETIC data only):", "", *table_md(fit, f_cols), ""]
+    return EXPERIMENT_ANCHOR, title, body, md
 
 
 def _erratum_page(err: pd.DataFrame) -> str:
@@ -355,7 +404,7 @@ def _erratum_page(err: pd.DataFrame) -> str:
     return _page("Erratum — Han & Zhang", body)
 
 
-def _markdown(figs, audit, counts, paper, err, provenance) -> str:
+def _markdown(figs, audit, counts, paper, err, provenance, experiment=()) -> str:
     md = [f"# {TITLE}", "", re.sub(r"</?i>", "*", INTRO), "",
           "**Verdicts:** " + ", ".join(f"{n} {v}" for v, n in counts.items()) +
           ". Full table: [equation_audit.md](../tables/equation_audit.md) "
@@ -380,6 +429,7 @@ def _markdown(figs, audit, counts, paper, err, provenance) -> str:
                    _rst_to_md(fig.caption).strip(), "",
                    f"Data: [{fig.name}.csv](../data/{fig.name}.csv) · vector: "
                    f"[{fig.name}.svg](../figures/{fig.name}.svg)", ""]
+    md += list(experiment)
     md += ["## Erratum (most consequential first)", "", "| eq. | verdict | figures | why |",
            "|---|---|---|---|"]
     md += [f"| {r.equation} | {r.verdict} | {r.figures} | {r.note.replace('|', '/')} |"
