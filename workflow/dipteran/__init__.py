@@ -28,6 +28,10 @@ _HOME = {
     "OrbitBranch": "dipteran.forced.shooting",
     "BifurcationPoint": "dipteran.forced.shooting",
     "melnikov_threshold": "dipteran.chaos.melnikov_exact",
+    "tangency": "dipteran.chaos.tangency",
+    "Tangency": "dipteran.chaos.tangency",
+    "lyapunov": "dipteran.chaos.lyapunov",
+    "Exponents": "dipteran.chaos.lyapunov",
 }
 
 __all__ = list(_HOME)

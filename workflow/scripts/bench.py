@@ -5,7 +5,8 @@
 (b) an ensemble of 10^4 trajectories (100 x 100 initial conditions), fixed-step RK4; beside it
     the same RK4 vectorised in numpy, and solve_ivp DOP853 at the loosest tolerance that is as
     accurate as the RK4 ensemble (timed on a subset, scaled to 10^4);
-(c) the cost of compiling the kernels (fresh numba cache) against loading them from the cache.
+(c) the cost of compiling the kernels (fresh numba cache) against loading them from the cache;
+(d) the tangent-linear RK4 throughput of the Lyapunov map (`bench.py lyapunov` runs only this).
 Errors are final-state errors against a tight reference (our DOP853 at rtol 3e-14, checked
 against solve_ivp at the same tolerance); for the ensemble, the median over the runs (a few runs
 start near a basin boundary, where any error is amplified, and the max is printed too).  Times are the best of several runs, after a warm-up
@@ -200,7 +201,33 @@ def compile_cost():
                   f"{tan:5.2f} s; ensemble rk4 {rk:5.2f} s, ensemble dop853 {dope:5.2f} s")
 
 
+def lyapunov_throughput():
+    """(d) the tangent-linear RK4 of the Lyapunov map (chaos.lyapunov.spectrum_rows): 256 orbits
+    of one grid column, 200 forcing periods, renormalised every period, on 1 thread."""
+    from dipteran.chaos.lyapunov import rk4_step, spectrum_rows
+    p = P.replace(xi=0.1, M0=0.4)
+    n, periods = 256, 200
+    pars = np.tile(p.values(), (n, 1))
+    pars[:, 5] = np.linspace(0.05, 0.6, n)
+    y0s = np.column_stack([np.linspace(-1.0, 1.0, n), np.zeros(n)])
+    dt = rk4_step(PERIOD, 64)
+    steps = int(round(PERIOD / dt))
+    threads = numba.get_num_threads()
+    numba.set_num_threads(1)
+    spectrum_rows(pars[:4], y0s[:4], 2, 0, dt)                    # warm-up
+    cpu, wall, _ = best(lambda: spectrum_rows(pars, y0s, periods, 0, dt), 3)
+    numba.set_num_threads(threads)
+    nfev = 4 * steps * periods * n
+    print(f"\n(d) tangent-linear RK4 for Lyapunov exponents: {n} orbits x {periods} periods x "
+          f"{steps} steps (renormalised every period), 1 thread")
+    print(f"  {nfev:,d} RHS evaluations (6 components) in {cpu:.2f} CPU s ({wall:.2f} s wall): "
+          f"{nfev / cpu:.3g} per CPU second (target 2e7)")
+
+
 def main():
+    if sys.argv[1:] == ["lyapunov"]:              # only part (d)
+        lyapunov_throughput()
+        return
     print("dipteran integration kernels vs scipy.integrate.solve_ivp")
     print(f"  numpy {np.__version__}, scipy {scipy.__version__}, numba {numba.__version__}; "
           f"numba threads {numba.get_num_threads()} ({os.cpu_count()} cores); "
@@ -210,6 +237,7 @@ def main():
     single()
     ensemble()
     print(f"  (threading layer: {numba.threading_layer()})")
+    lyapunov_throughput()
     compile_cost()
 
 

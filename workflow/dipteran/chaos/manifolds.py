@@ -17,9 +17,10 @@ is the separation of the manifolds on L: to first order in (xi, M0) a positive m
 Melnikov function M(tau) (Guckenheimer & Holmes 1983, Sec. 4.5).  Damping alone gives d < 0
 (W^u inside W^s); the manifolds touch where max_tau d = 0 and intersect transversally above.
 
-Sections: homoclinic (right loop, theta > 0): L = {omega = 0, theta > theta_3}, the loop's
-turning point, reached after crossing theta = theta_3 (x = theta).  Heteroclinic (upper
-connection -pi -> pi, omega > 0): L = {theta = 0} (x = omega).
+Sections, both crossed where |omega| is large (so the forcing's wiggles cannot fake a crossing):
+homoclinic (right loop, theta > 0): L = {theta = theta_3, omega > 0}, the top of the loop
+(W^u: first rising crossing forward; W^s: first falling crossing backward, past the turning
+point).  Heteroclinic (upper connection -pi -> pi, omega > 0): L = {theta = 0}.  x = omega.
 """
 from __future__ import annotations
 
@@ -38,9 +39,13 @@ ORBITS = ("homoclinic", "heteroclinic")
 RTOL, ATOL = 1e-12, 1e-14
 #: longest time a manifold point may take to reach its section
 T_MAX = 400.0
-#: Newton tolerance |P(y*) - y*| of the saddle orbit: the map stretches by mu_u ~ 1e3, so the
-#: residual floor is ~1e-9; an error of y* along v_u (v_s) only shifts s on W^u (W^s)
-SADDLE_TOL = 1e-8
+#: Newton tolerance |P(y*) - y*| of the saddle orbit, relative to mu_u ~ exp(lambda T): the map
+#: stretches integration errors by mu_u; an error of y* along v_u (v_s) only shifts s on W^u
+#: (W^s), so this floor does not move the manifolds
+SADDLE_TOL = 1e-12
+#: the saddle orbit is continued from M0 = M0_START (where the linearisation is accurate) in
+#: steps of M0_STEP x
+M0_START, M0_STEP = 2e-3, 1.25
 
 
 @dataclass(frozen=True)
@@ -98,6 +103,25 @@ def _linear_guess(p: Params, geo: Geometry):
     return geo.saddle + amp * np.sin(p.phi), amp * p.Omega * np.cos(p.phi)
 
 
+def _shoot(p: Params, geo: Geometry, guess) -> PeriodicOrbit:
+    lam = np.sqrt(-float(stiffness(geo.saddle, p)) / p.kappa)
+    tol = float(min(1e-4, max(1e-10, SADDLE_TOL * np.exp(lam * 2 * np.pi / p.Omega))))
+    return periodic_orbit(p, guess, tol=tol)
+
+
+def saddle_orbit(p: Params, geo: Geometry) -> PeriodicOrbit:
+    """The saddle orbit at p, continued in M0 from M0_START (linear guess) in steps of M0_STEP,
+    each start the last orbit's offset from the saddle scaled with M0."""
+    base = np.array([geo.saddle, 0.0])
+    m = min(p.M0, M0_START)
+    orb = _shoot(p.replace(M0=m), geo, _linear_guess(p.replace(M0=m), geo))
+    while m < p.M0:
+        m_next = min(p.M0, m * M0_STEP)
+        orb = _shoot(p.replace(M0=m_next), geo, base + (orb.y0 - base) * (m_next / m))
+        m = m_next
+    return orb
+
+
 def _eigen(orb: PeriodicOrbit):
     """(mu_u, v_u, mu_s, v_s) of the saddle orbit's monodromy, eigenvectors with theta > 0."""
     mu, V = np.linalg.eig(orb.monodromy)
@@ -112,45 +136,48 @@ def _eigen(orb: PeriodicOrbit):
 
 
 def _cross(q: Params, y, t0, geo: Geometry, forward: bool):
-    """(phase-free crossing time, coordinate) of the orbit from (t0, y) on the section L."""
-    sgn = 1.0 if forward else -1.0
-    t_end = t0 + sgn * T_MAX
-    if geo.orbit == "homoclinic":
-        # first theta = theta_3 (rising in the order of integration: forward on the outgoing
-        # branch, backward on the returning one), then the turning point omega = 0
-        tr = simulate(q, y, t_end, t_eval=[t_end], rtol=RTOL, atol=ATOL, t0=t0,
-                      events=[Event("theta", geo.center, direction=+1, terminal=1)])
-        hit = tr.events[0]
-        if len(hit.t) == 0:
-            raise RuntimeError("manifold point never reached theta_3")
-        tr = simulate(q, hit.y[0], t_end, t_eval=[t_end], rtol=RTOL, atol=ATOL, t0=hit.t[0],
-                      events=[Event("omega", 0.0, direction=-1 if forward else +1, terminal=1)])
-        hit, coord = tr.events[0], 0
-    else:
-        tr = simulate(q, y, t_end, t_eval=[t_end], rtol=RTOL, atol=ATOL, t0=t0,
-                      events=[Event("theta", geo.center, direction=+1 if forward else -1,
-                                    terminal=1)])
-        hit, coord = tr.events[0], 1
+    """(crossing time, omega) of the orbit from (t0, y) on the section L."""
+    t_end = t0 + (1.0 if forward else -1.0) * T_MAX
+    # theta rises through the section forward in time (on W^u) and so falls in the order of
+    # a backward integration (on W^s)
+    direction = 1 if forward else -1
+    tr = simulate(q, y, t_end, t_eval=[t_end], rtol=RTOL, atol=ATOL, t0=t0,
+                  events=[Event("theta", geo.center, direction=direction, terminal=1)])
+    hit = tr.events[0]
     if len(hit.t) == 0:
         raise RuntimeError(f"manifold point never reached the {geo.orbit} section")
-    return hit.t[0], hit.y[0][coord]
+    return hit.t[0], hit.y[0][1]
 
 
 def _branch(q, y_start, v, mu, geo, forward, s0, points):
-    """Crossing phases and coordinates of `points` manifold points of one fundamental domain."""
+    """Crossing phases and coordinates of manifold points of one fundamental domain: `points`
+    geometric in s, refined (log-s midpoints) until no two neighbours are more than 1.5
+    T/points apart in phase, at most 4 * points in all."""
     T = 2 * np.pi / q.Omega
-    s = s0 * mu ** (np.arange(points) / points)   # mu_u, or 1/mu_s for the stable one
-    tau, x = np.empty(points), np.empty(points)
-    for i, si in enumerate(s):
-        t_c, x[i] = _cross(q, y_start + si * v, 0.0, geo, forward)
-        tau[i] = np.mod(t_c, T)
-    order = np.argsort(tau)
-    tau, x = tau[order], x[order]
-    gaps = np.diff(np.concatenate([tau, [tau[0] + T]]))
+    u = list(np.arange(points + 1) / points)        # s = s0 mu^u; u = 1 is u = 0's image
+    hits = {}
+
+    def at(ui):
+        if ui not in hits:
+            t_c, x = _cross(q, y_start + s0 * mu**ui * v, 0.0, geo, forward)
+            hits[ui] = (t_c, x)
+        return hits[ui]
+
+    while True:
+        tc = np.array([at(ui)[0] for ui in u])
+        gaps = np.abs(np.diff(tc))                   # crossing times fall by T over the domain
+        wide = np.nonzero(gaps > 1.5 * T / points)[0]
+        finer = sorted(set(u) | {0.5 * (u[i] + u[i + 1]) for i in wide})
+        if len(wide) == 0 or len(u) > 4 * points or len(finer) == len(u):
+            break
+        u = finer
     if gaps.max() > 0.25 * T:
         raise RuntimeError(f"{geo.orbit} manifold: crossing phases do not cover the period "
-                           f"(largest gap {gaps.max() / T:.2f} T): increase points")
-    return tau, x
+                           f"(largest gap {gaps.max() / T:.2f} T)")
+    tau = np.mod(tc[:-1], T)
+    x = np.array([at(ui)[1] for ui in u[:-1]])
+    tau, first = np.unique(tau, return_index=True)     # sorted; a repeated phase once
+    return tau, x[first]
 
 
 def _periodic_spline(tau, x, T):
@@ -166,7 +193,7 @@ def separation(p: Params, orbit: str = "homoclinic", s0: float = 1e-7, points: i
     geo = geometry(p, orbit)
     if p.M0 <= 0:
         raise ValueError(f"p.M0 = {p.M0}: must be > 0 (the saddle orbit needs forcing)")
-    orb = periodic_orbit(p, _linear_guess(p, geo) if guess is None else guess, tol=SADDLE_TOL)
+    orb = saddle_orbit(p, geo) if guess is None else _shoot(p, geo, guess)
     mu_u, vu, mu_s, vs = _eigen(orb)
     T = orb.period
     start_u = orb.y0 + np.array([geo.shift, 0.0])
