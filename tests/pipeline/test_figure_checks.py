@@ -27,6 +27,43 @@ def clean_figure():
     return fig
 
 
+def test_coincident_markers_of_two_curves_are_found():
+    fig, ax = plt.subplots(layout="constrained")
+    ax.plot([0.2, 0.5], [0.5, 0.5], ls="none", marker="o", mfc="k")      # a center ...
+    ax.plot([0.5, 0.8], [0.5, 0.2], ls="none", marker="o", mfc="w")      # ... under a saddle
+    ax.set(xlim=(0, 1), ylim=(0, 1))
+    assert kinds(fig) == ["hidden-marker"]
+
+
+def test_different_or_hollow_markers_laid_on_one_another_are_a_comparison():
+    fig, ax = plt.subplots(layout="constrained")
+    x = np.linspace(0.1, 0.9, 9)
+    ax.plot(x, x, ls="none", marker="o", mfc="none", ms=5)              # hollow: HB
+    ax.plot(x, x, ls="none", marker="^", ms=4)                          # filled, other symbol
+    ax.set(xlim=(0, 1), ylim=(0, 1))
+    assert kinds(fig) == []
+
+
+def test_two_dot_sampled_curves_may_cross():
+    fig, ax = plt.subplots(layout="constrained")
+    x = np.linspace(0, 1, 41)
+    ax.plot(x, x, ".", ms=3)
+    ax.plot(x, 1 - x, ".", ms=3)          # they share the point (0.5, 0.5)
+    ax.set(xlim=(0, 1), ylim=(0, 1))
+    assert kinds(fig) == []
+
+
+def test_coincident_markers_set_side_by_side_are_fine():
+    from matplotlib.transforms import offset_copy
+    fig, ax = plt.subplots(layout="constrained")
+    ax.plot([0.5], [0.5], ls="none", marker="o", ms=5,
+            transform=offset_copy(ax.transData, fig=fig, x=-3, units="points"))
+    ax.plot([0.5], [0.5], ls="none", marker="o", ms=5,
+            transform=offset_copy(ax.transData, fig=fig, x=3, units="points"))
+    ax.set(xlim=(0, 1), ylim=(0, 1))
+    assert kinds(fig) == []
+
+
 def test_a_clean_figure_has_no_problem():
     fig = clean_figure()
     problems = check(fig)

@@ -1,7 +1,8 @@
 """Layout checks a referee would make at a glance, computed from a drawn matplotlib figure's
 artists (not its pixels): a legend box over plotted data, text over text (or under a legend
-box), anything outside the canvas, an empty axes, and a line segment that jumps across a gap
-(a curve drawn through a region where its quantity is undefined).
+box), anything outside the canvas, an empty axes, a line segment that jumps across a gap
+(a curve drawn through a region where its quantity is undefined), and a marker hidden under a
+marker of another line (coincident points drawn on top of one another).
 
 `check(fig)` draws the figure once with the Agg renderer and returns a list of `Problem`s
 (empty when the figure is clean). An artist whose gid is `INTENDED` is exempt from the checks
@@ -26,6 +27,10 @@ JUMP_FRACTION = 0.25
 JUMP_RATIO = 20.0
 #: lines with fewer points are drawn on purpose point to point (reference lines, markers)
 JUMP_MIN_POINTS = 10
+#: markers of two lines closer than this fraction of the smaller marker hide one another
+MARKER_OVERLAP = 1.0 / 3.0
+#: a marker line with more points than this is a dot-sampled curve, not a set of items
+MARKER_ITEMS = 10
 #: overlaps smaller than this many pixels (in both directions) are rounding, not overlap
 PIXEL_SLACK = 1.0
 
@@ -37,6 +42,7 @@ class FigureLayoutError(ValueError):
 @dataclass(frozen=True)
 class Problem:
     kind: str       # legend-over-data | text-overlap | outside-canvas | empty-axes | line-jump
+                    # | hidden-marker
     where: str      # which axes / artist
     detail: str
 
@@ -50,7 +56,8 @@ def check(fig) -> list[Problem]:
     renderer = fig.canvas.get_renderer()
     problems = []
     for ax in _axes(fig):
-        problems += _empty(ax) + _legend_over_data(ax, renderer) + _jumps(ax)
+        problems += (_empty(ax) + _legend_over_data(ax, renderer) + _jumps(ax)
+                     + _hidden_markers(ax))
     problems += _text_overlaps(fig, renderer) + _outside_canvas(fig, renderer)
     return problems
 
@@ -159,6 +166,58 @@ def _jumps(ax) -> list[Problem]:
                                f"{line.get_label() or 'a line'!r}: segment {i} spans "
                                f"{np.max(frac[i]):.2f} of the axes, {length[i] / median:.0f}x "
                                f"its median segment"))
+    return out
+
+
+def _markers(ax):
+    """(line, display points) of every visible line of a 2D axes that marks a few items
+    (at most MARKER_ITEMS markers; a longer marker line is a curve sampled by dots, which
+    meets another at a crossing), in view."""
+    out = []
+    box = ax.get_window_extent()
+    for line in ax.get_lines():
+        if (not line.get_visible() or line.get_gid() == INTENDED
+                or line.get_marker() in (None, "None", "", " ", ",")
+                or np.size(line.get_xdata()) > MARKER_ITEMS):
+            continue
+        pts = _display_points(line, ax)
+        pts = pts[_inside(pts, box)] if len(pts) else pts
+        if len(pts):
+            out.append((line, pts))
+    return out
+
+
+def _covers(top, below) -> bool:
+    """A marker of `top` hides one of `below` at the same place: the same symbol, at least as
+    large, with an opaque face, drawn above it.  (Different symbols, or hollow ones, laid on
+    one another are a deliberate comparison: both stay visible.)"""
+    face = top.get_markerfacecolor()
+    opaque = not (isinstance(face, str) and face.lower() == "none") and \
+        (top.get_alpha() is None or top.get_alpha() >= 1.0)
+    return (opaque and top.get_marker() == below.get_marker()
+            and top.get_markersize() >= below.get_markersize())
+
+
+def _hidden_markers(ax) -> list[Problem]:
+    """A marker hidden under a marker of another line at the same place (closer than a third
+    of the smaller marker; see _covers): coincident equilibria of two curves, say."""
+    if _is_3d(ax):
+        return []
+    out = []
+    px = ax.figure.dpi / 72.0
+    drawn = _markers(ax)
+    order = {id(line): (line.get_zorder(), k) for k, (line, _) in enumerate(drawn)}
+    for (l1, p1), (l2, p2) in combinations(drawn, 2):
+        (top, below) = (l1, l2) if order[id(l1)] > order[id(l2)] else (l2, l1)
+        if not _covers(top, below):
+            continue
+        near = MARKER_OVERLAP * min(l1.get_markersize(), l2.get_markersize()) * px
+        d = np.hypot(p1[:, None, 0] - p2[None, :, 0], p1[:, None, 1] - p2[None, :, 1])
+        hits = int(np.sum(np.any(d < near, axis=1)))
+        if hits:
+            out.append(Problem("hidden-marker", _name(ax),
+                               f"{hits} marker(s) of {below.get_label()!r} hidden under "
+                               f"markers of {top.get_label()!r}"))
     return out
 
 
