@@ -380,8 +380,9 @@ def experiment_section(tables_dir: Path):
             "<h3>Fitted parameters (standard errors: covariance, bootstrap)</h3>" +
             table_html(fit, f_cols))
     md = [f"## {title}", "", lead, "", *table_md(res, r_cols), "",
-          "Fitted parameters (standard errors from the covariance and a bootstrap; `truth`: the "
-          "virtual prototype's value, SYNTHETIC data only):", "", *table_md(fit, f_cols), ""]
+          "Fitted parameters (standard errors from the covariance and a bootstrap" +
+          ("; `truth`: the virtual prototype's value" if synthetic else "") + "):", "",
+          *table_md(fit, f_cols), ""]
     return EXPERIMENT_ANCHOR, title, body, md
 
 
