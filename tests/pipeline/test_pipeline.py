@@ -41,9 +41,10 @@ def _files(tree: Path) -> list[str]:
 
 
 def _planned(dry: subprocess.CompletedProcess) -> set[str]:
-    """Rule names of the jobs a `snakemake -n` would run."""
-    return set(re.findall(r"^rule (\w+):", dry.stdout, re.M)) | \
-        set(re.findall(r"^localrule (\w+):", dry.stdout, re.M))
+    """Rule names of the jobs a `snakemake -n` would run (its "Job stats" table)."""
+    table = dry.stdout.split("Job stats:")[1].split("total")[0] if "Job stats:" in dry.stdout \
+        else ""
+    return {m.group(1) for m in re.finditer(r"^(\w+)\s+\d+\s*$", table, re.M)}
 
 
 @pytest.mark.rebuild
