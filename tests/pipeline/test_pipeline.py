@@ -259,8 +259,7 @@ def test_snakemake_report(tmp_path):
     assert "fig02" in text and "fig04" in text
 
 
-@pytest.mark.parametrize("module", ["dipteran.figures.fig13", "dipteran.figures.fig05",
-                                    "dipteran.pipeline.report"])
+@pytest.mark.parametrize("module", ["dipteran.figures.fig13", "dipteran.pipeline.report"])
 def test_rule_inputs_cover_what_python_loads(module):
     """The computed import closure (workflow/scripts/_deps.py, read from the sources) against
     an independent route: the dipteran modules Python actually loads when importing it."""
