@@ -82,7 +82,8 @@ def poincare(tmp_path_factory):
     return build(["ext_poincare"], tmp_path_factory)["ext_poincare"]
 
 
-def test_poincare_sections_are_chaotic_with_the_kaplan_yorke_dimension_of_their_exponents(poincare):
+@pytest.mark.rebuild
+def test_ext_poincare_sections_are_chaotic_with_the_kaplan_yorke_dimension_of_their_exponents(poincare):
     cfg, table = poincare
     for letter, pt in zip("abc", cfg["points"]):
         ex = table[(table.panel == letter) & (table.series == "exponents")]
