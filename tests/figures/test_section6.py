@@ -160,3 +160,38 @@ def test_snakemake_stops_on_a_bad_file_before_any_job(tmp_path):
     text = run.stdout + run.stderr
     assert "static_moment.csv, line 5, column 'moment_Nmm'" in text, text[-2000:]
     assert "expected" in text and "Job " not in text
+
+
+def test_caption_numbers_match_their_sources():
+    """Every number of the captions of figs 1, 22-24, against the prototype, the config and
+    the virtual instruments it describes."""
+    from dipteran.experiment import processing, synthetic
+    from oracles import theta3 as th3
+    pr = Prototype()
+    cfg = config.load(REPO / "config" / "config.yaml", REPO / "config" / "schema.yaml")
+    syn = cfg["experiment"]["synthetic"]
+    cap = {n: (REPO / "workflow" / "report" / f"{n}.rst").read_text() for n in
+           ("fig01", "fig22", "fig23", "fig24")}
+    p = pr.params()
+    checks = [
+        ("fig01", "a = 100 mm, b = 150 mm, l = 100 mm, d = 100 mm",
+         (pr.a, pr.b, pr.l, pr.d) == (0.1, 0.15, 0.1, 0.1)),
+        ("fig01", "θ = 0.3, 0.7 and 1.6 rad", cfg["figures"]["fig01"]["angles"] == [0.3, 0.7, 1.6]),
+        ("fig01", "θ₃ ≈ 0.70", round(th3(p.alpha, p.beta, p.gamma), 2) == 0.70),
+        ("fig22", "100, 150, 100,\n100 mm, m = 15 g, k = 40 N/m", (pr.m, pr.k) == (0.015, 40.0)),
+        ("fig22", "100 mm lever", synthetic.LEVER == 0.1),
+        ("fig22", "at 24 angles", len(syn["static_angles_deg"]) == 24),
+        ("fig23", "60°, 100°, 150° and −120°", syn["releases_deg"] == [60, 100, 150, -120]),
+        ("fig23", "240 frames/s", synthetic.FPS == 240.0),
+        ("fig23", "about 1 % of", synthetic.DROP == 0.01),
+        ("fig24", "15 N·mm", syn["sweep"]["moment_amplitude"] == 0.015),
+        ("fig24", "from 5 to 9 Hz", (syn["sweep"]["f_min"], syn["sweep"]["f_max"]) == (5.0, 9.0)),
+        ("fig24", "60\nforcing periods", syn["sweep"]["periods"] == 60),
+        ("fig24", "agree to 2 % plus four noise sigmas", syn["sweep"]["settle"] == 0.02),
+    ]
+    for name, text, ok in checks:
+        flat = " ".join(cap[name].split())
+        assert " ".join(text.split()) in flat, (name, text)
+        assert ok, (name, text)
+    import inspect
+    assert inspect.signature(processing.steady_amplitude).parameters["n_settled"].default == 4
