@@ -209,14 +209,14 @@ def test_interrupted_rebuild_resumes_byte_identical(tmp_path):
 
 def test_every_committed_figure_table_is_tidy():
     """The figure contract: results/data/NAME.csv holds the plotted numbers as (panel, series,
-    x, y, z), one per configured figure, none of them empty."""
+    x, y, z), one per configured figure, none of them empty (a schematic may hold few)."""
     config = load(ROOT / "config" / "config.yaml", ROOT / "config" / "schema.yaml")
     tables = sorted(p.stem for p in (ROOT / "results" / "data").glob("*.csv"))
     assert tables == sorted(config["figures"])
     for name in tables:
         table = pd.read_csv(ROOT / "results" / "data" / f"{name}.csv")
         assert list(table.columns) == ["panel", "series", "x", "y", "z"], name
-        assert len(table) > 100, name
+        assert len(table) > 0 and table[["x", "y"]].notna().any().all(), name
 
 
 def test_altered_committed_results_fail_the_comparison(tmp_path):
@@ -237,23 +237,30 @@ def test_altered_committed_results_fail_the_comparison(tmp_path):
     assert (tmp_path / "diff" / "figures" / "fig04.png.diff.png").exists()
 
 
-def test_dry_run_and_lint():
+@pytest.fixture(scope="module")
+def clean_clone(tmp_path_factory):
+    """A copy of the tracked files, results/ left out (nothing else runs in it)."""
+    return tracked_copy(tmp_path_factory.mktemp("clean-clone"))
+
+
+def test_dry_run_and_lint(clean_clone):
     """`snakemake -n` plans the whole DAG; `--lint` asks only for conda/container directives
     (the pinned lock file manages the environment instead)."""
-    dry = _snakemake(ROOT, "-n", "--cores", "1", "--forceall")
+    dry = _snakemake(clean_clone, "-n", "--cores", "1")
     assert dry.returncode == 0, dry.stderr[-3000:]
     for target in ("fig02", "fig04", "audit", "derivations", "report"):
         assert target in dry.stdout
-    lint = _snakemake(ROOT, "--lint")
+    lint = _snakemake(clean_clone, "--lint")
     lints = [ln.strip() for ln in (lint.stdout + lint.stderr).splitlines()
              if ln.strip().startswith("* ")]
     assert lints and all("conda environment or container" in ln for ln in lints), lints
 
 
-def test_snakemake_report(tmp_path):
+@pytest.mark.rebuild
+def test_snakemake_report(rebuild, tmp_path):
     """`snakemake --report` gathers the figures and their captions into one HTML file."""
     out = tmp_path / "report.html"
-    run = _snakemake(ROOT, "--report", str(out))
+    run = _snakemake(rebuild, "--report", str(out))
     assert run.returncode == 0, run.stderr[-3000:]
     text = out.read_text(errors="replace")
     assert "fig02" in text and "fig04" in text

@@ -18,7 +18,7 @@ try:
     validate_workflow_config(config, CONFIG_FILES, Path(workflow.basedir) / "config" / "schema.yaml")
 except ConfigError as _err:
     raise WorkflowError(str(_err))
-os.environ["DIPTERAN_CONFIGFILES"] = os.pathsep.join(CONFIG_FILES)   # for errors inside jobs
+os.environ.update(DIPTERAN_CONFIGFILES=os.pathsep.join(CONFIG_FILES))   # errors inside jobs
 
 RESULTS = "results"
 DERIVATIONS = f"{RESULTS}/derivations/derivations.md"
@@ -49,8 +49,8 @@ _RESOURCES = {"threads": 1, "mem_mb": 2000, "runtime": 15}
 
 
 def rule_resources(rule_name: str) -> dict:
-    """threads, mem_mb and runtime (minutes) of rule `rule_name`: defaults, overridden by the
-    config's resources.default, then by resources.RULE."""
+    """threads, mem_mb and runtime (minutes) for `rule_name`: the defaults,
+    overridden by the config's resources.default, then by resources.RULE."""
     table = config.get("resources", {})
     return {**_RESOURCES, **table.get("default", {}), **table.get(rule_name, {})}
 
