@@ -1,9 +1,10 @@
 """From raw bench records to the numbers that theory predicts, saying what was discarded.
 
 Free releases (dimensionless T, theta): clipped samples are removed (runs at the record's
-extreme value); the zero drift is the slope of the angle while the wings rest stuck by
+extreme value, except a run that starts or ends the record: the hold, the rest); the zero
+drift is the slope of the angle while the wings rest stuck by
 friction at the end of the record, and is subtracted; the noise sigma is that of the
-first HOLD_MIN samples (the record starts with the wings held); the release is the last frame
+first and last HOLD_MIN samples (held, at rest); the release is the last frame
 of the hold; turning points are found with a prominence of 5 noise sigmas and refined by a
 least-squares parabola through the samples around them (their own, uneven times); a cycle
 with a turning point next to a gap (dropped frames, clipped samples) is discarded.  Consecutive
@@ -11,7 +12,8 @@ turning points give per-cycle amplitude (half peak-to-peak), center, frequency (
 the time between like extremes) and kind: cross-well when the cycle spans the saddle at 0,
 in-well otherwise.  Interpolated crossings of the cycle's center give a second frequency,
 and the FFT of the in-well segment (resampled uniformly) a third, as cross-checks.  The
-decay envelope gives the log decrement (viscous) and the amplitude lost per cycle (Coulomb).
+decay envelope of the in-well cycles gives the log decrement (slope of log amplitude against
+time, times one period: viscous) and the amplitude lost per cycle (Coulomb).
 
 Forced steps: `steady_amplitude` discards forcing periods until `n_settled` consecutive
 periods agree in half peak-to-peak amplitude within a relative `tol` plus 4 noise sigmas
@@ -156,8 +158,10 @@ def release(name, T, theta, resolution, saddle=0.0) -> Release:
     T, theta = T[~bad], theta[~bad]
     dt_med = float(np.median(np.diff(T)))
     disc["gaps (dropped frames)"] = int(np.sum(np.diff(T) > GAP * dt_med))
-    # the noise, from the first HOLD_MIN samples: the record starts with the wings held
+    # the noise, from the first and last HOLD_MIN samples (the wings held, then at rest;
+    # a clipped, flat hold alone would say 0)
     noise = max(float(np.std(np.diff(theta[:HOLD_MIN], 2)) / np.sqrt(6)),
+                float(np.std(np.diff(theta[-HOLD_MIN:], 2)) / np.sqrt(6)),
                 resolution / np.sqrt(12))
     rest = _rest(theta, noise, 9)
     # the hold: the rest segment at the start; the release its last sample
@@ -201,9 +205,10 @@ def release(name, T, theta, resolution, saddle=0.0) -> Release:
         m = (Tr >= inwell["T"].iloc[0]) & (Tr <= inwell["T"].iloc[-1])
         checks["frequency_fourier"] = fourier_frequency(Tr[m], yr[m])
         checks["frequency_cycles"] = float(inwell["frequency"].median())
-        A = inwell["amplitude"].to_numpy()
-        checks["log_decrement"] = float(np.mean(np.log(A[:-1] / A[1:])))
-        checks["amplitude_loss_per_cycle"] = float(-np.polyfit(np.arange(A.size), A, 1)[0])
+        A, Tc = inwell["amplitude"].to_numpy(), inwell["T"].to_numpy()
+        per_cycle = 2 * np.pi / checks["frequency_cycles"]      # envelope slopes x one period
+        checks["log_decrement"] = float(-np.polyfit(Tc, np.log(A), 1)[0] * per_cycle)
+        checks["amplitude_loss_per_cycle"] = float(-np.polyfit(Tc, A, 1)[0] * per_cycle)
     return Release(name, T, theta, t_rel, th_rel, noise, drift, cycles, checks, disc)
 
 
