@@ -21,6 +21,7 @@ import re
 from functools import lru_cache
 from pathlib import Path
 
+import mpmath
 import numpy as np
 import pandas as pd
 import pytest
@@ -28,7 +29,8 @@ import yaml
 
 from dipteran.audit.statics import FIGURE_EVIDENCE
 from dipteran.bifurcation import sets
-from oracles import K, M
+from dipteran.statics import landscape
+from oracles import K, M, PEN, theta3
 
 ROOT = Path(__file__).resolve().parents[1]
 CAPTIONS = ROOT / "workflow" / "report"
@@ -40,6 +42,7 @@ NUMBER = re.compile(r"(?<![\w.⁰¹²³⁴⁵⁶⁷⁸⁹⁻·/])[−-]?(?:\d+(?
                     r"|10[⁻⁰¹²³⁴⁵⁶⁷⁸⁹]+)(?:/\d+)?(?!\.?\d|[\w⁰¹²³⁴⁵⁶⁷⁸⁹⁻·])")
 #: references and code, removed before numbers are read
 NOT_NUMBERS = [r"``[^`]*``", r"`[^`]*`", r"Eqs?\.\s*\([^)]*\)(?:\s*(?:[–-]|and|,)\s*\([^)]*\))*",
+               r"Eqs?\.\s*\d+[a-z]?\b",
                r"\(\d+[a-z]?\)(?:\s*[–-]\s*\(\d+[a-z]?\))?", r"Figs?\.\s*\d+(?:\s*[–-]\s*\d+)?",
                r"Sec(?:tion|\.)s?\s*[\d.]+", r"Table\s*\d+", r"\b(?:fig|ext_)\w*",
                r"tests/\S+"]
@@ -212,7 +215,6 @@ CHECKS = {
         "0.271": (lambda: fig06_printed_theta3("diff"), "="),
         "0.4254": (lambda: series("fig06", "b", "as printed, Eq. (24) B2").x.iloc[0], "="),
     },
-    "fig08": {"10⁻¹²": (fig08_max_K, "<=")},
     "fig10": {
         "1/16": (fig10_B2_top, "<="),
         "10⁻¹²": (fig10_polish, "<="),
@@ -231,6 +233,272 @@ def fig06_K_at_pitchforks():
         worst = max(worst, np.max(np.abs(K(0.0, pf.to_numpy(), cfg["beta_diagram"],
                                            panel["gamma"]))))
     return worst
+
+
+# -- helpers shared by the checks below -------------------------------------------------------
+def rows(name, panel=None, prefix=None, exact=None):
+    t = R.csv(name)
+    if panel is not None:
+        t = t[t.panel == panel]
+    if prefix is not None:
+        t = t[t.series.str.startswith(prefix)]
+    if exact is not None:
+        t = t[t.series == exact]
+    return t
+
+
+def cfg(name):
+    return config_figures()[name]
+
+
+def vertex(x, y, mode="max"):
+    """Abscissa and value of the extremum of sampled y(x), by a parabola through the extreme
+    sample and its neighbours (the samples themselves are too coarse for the written digits)."""
+    x, y = np.asarray(x, float), np.asarray(y, float)
+    ok = np.isfinite(y)
+    x, y = x[ok], y[ok]
+    i = int(np.argmax(y) if mode == "max" else np.argmin(y))
+    i = min(max(i, 1), len(x) - 2)
+    a, b, c = np.polyfit(x[i - 1:i + 2], y[i - 1:i + 2], 2)
+    xv = -b / (2 * a)
+    return xv, c - b * b / (4 * a)
+
+
+def level(series_name):
+    """The energy level written in a series name '...:H=<level>'."""
+    return float(series_name.rsplit("H=", 1)[1])
+
+
+# -- Fig. 5 -----------------------------------------------------------------------------------
+def fig05_pen(panel, kind, where):
+    """PEN at the stored equilibria of a panel (oracle PEN), at theta = 0 or pi."""
+    c = cfg("fig05")
+    alpha = c["alphas"]["bdfh".index(panel)]
+    x = rows("fig05", panel, exact=f"equilibrium:{kind}").x
+    x = x[np.isclose(np.abs(x), where)]
+    return PEN(x.to_numpy(), alpha, c["beta"], c["gamma"])
+
+
+def fig05_separatrix_levels(panel):
+    return np.array([level(s) for s in rows("fig05", panel, prefix="separatrix").series.unique()])
+
+
+# -- Fig. 7 -----------------------------------------------------------------------------------
+def fig07_K_peak(alpha):
+    """theta > 0 of the largest K on the stored curve of panel (b), refined by the oracle K."""
+    c = cfg("fig07")
+    r = rows("fig07", "b", exact=f"alpha={alpha:g}")
+    r = r[r.x > 0]
+    x0 = r.x.to_numpy()[np.nanargmax(r.y.to_numpy())]
+    h = np.diff(r.x.to_numpy()).max()
+    from scipy.optimize import minimize_scalar
+    res = minimize_scalar(lambda th: -K(th, alpha, c["beta"], c["panels"][0]["gamma"]),
+                          bounds=(x0 - 2 * h, x0 + 2 * h), method="bounded",
+                          options={"xatol": 1e-10})
+    return res.x
+
+
+def fig07_center(alpha):
+    return rows("fig07", "b", exact=f"alpha={alpha:g}:center:theta3").x.iloc[0]
+
+
+# -- Fig. 8 -----------------------------------------------------------------------------------
+def fig08_gamma_step():
+    g = sorted({float(s.split(":")[0][6:]) for s in rows("fig08", "a").series})
+    return np.diff(g)
+
+
+def fig08_branches(gamma):
+    b = rows("fig08", "b", prefix=f"gamma={gamma:g}:branch").series.unique()
+    return len(b)
+
+
+def fig08_pitchfork(gamma, k):
+    return np.sort(rows("fig08", "b", exact=f"gamma={gamma:g}:pitchfork:B1").y.to_numpy())[k]
+
+
+#: the working precision of the caption's "at 40 digits" (the check evaluates K at it)
+FIG08_DIGITS = 40
+
+
+def fig08_max_K_digits():
+    """max |K| over the stored branch points, evaluated at FIG08_DIGITS digits (oracle K)."""
+    t = R.csv("fig08")
+    b = t[t.series.str.contains("branch")]
+    ga = np.where(b.panel == "a", b.z, b.series.str.extract(r"gamma=([-\d.e]+):", expand=False)
+                  .astype(float))
+    mp = mpmath.mpf
+    with mpmath.workdps(FIG08_DIGITS):
+        be = mp(cfg("fig08")["beta"])
+        return float(max(abs(K(mp(float(th)), mp(float(al)), be, mp(float(g)), lib=mpmath))
+                         for th, al, g in zip(b.x.to_numpy(), b.y.to_numpy(), ga)))
+
+
+# -- Fig. 9 -----------------------------------------------------------------------------------
+def fig09_K2_top():
+    return rows("fig09", "b", prefix="K2:").y.max()
+
+
+def fig09_K3_peak(beta):
+    r = rows("fig09", "d", exact=f"K3:beta={beta:g}")
+    return vertex(r.x, r.y)[0]
+
+
+def fig09_printed_ratio(beta):
+    """printed / derived K3 along the curve of (d) where both exist."""
+    d = rows("fig09", "d", exact=f"K3:beta={beta:g}").set_index("x").y
+    p = rows("fig09", "d", exact=f"as printed, Eq. (22):beta={beta:g}").set_index("x").y
+    q = (p / d).dropna()
+    return q[np.isfinite(q)]
+
+
+def fig09_ratio_vs_inverse_alpha_beta():
+    worst = 0.0
+    for beta in cfg("fig09")["beta_curves"]:
+        q = fig09_printed_ratio(beta)
+        worst = max(worst, np.max(np.abs(q.to_numpy() * q.index.to_numpy() * beta - 1)))
+    return worst
+
+
+# -- Figs. 16, 18, 20: the approximations' phase portraits ------------------------------------
+def center_x(name):
+    return np.abs(rows(name, "b", exact="equilibrium:center").x).max()
+
+
+def fig16_height_ratio():
+    pr = rows("fig16", "b", prefix="as printed, Eq. (52)").y.abs().max()
+    return pr / rows("fig16", "b", exact="separatrix:H=0").y.abs().max()
+
+
+def fig18_K1():
+    """K1 from the pendulum's separatrix level H4 = 2 K1 (table) at kappa = 1."""
+    return level(rows("fig18", "b", prefix="separatrix").series.iloc[0]) / 2
+
+
+def fig18_too_tall():
+    pr = rows("fig18", "b", prefix="as printed").y.abs().max()
+    return 100 * (pr / rows("fig18", "b", prefix="separatrix").y.abs().max() - 1)
+
+
+def fig18_K_pi():
+    c = cfg("fig18")
+    x = rows("fig18", "b", exact="equilibrium:saddle").x.to_numpy()
+    return K(x, c["alpha"], c["beta"], c["gamma"])
+
+
+def fig20_K():
+    """K of (60) from the table's separatrix level: H5(0) - H5(pi) = -K pi^4 / 4."""
+    return -4 * level(rows("fig20", "b", prefix="separatrix").series.iloc[0]) / np.pi ** 4
+
+
+def fig20_residual_coefficients():
+    """Fit kappa theta'' + K theta (theta^2 - pi^2) = a x + b x^3 (x = theta/2) along the stored
+    printed orbit (62), theta'' = omega d(omega)/d(theta); returns a/(pi^2 K + 2 kappa) and
+    b/(2K + kappa)."""
+    kap, k = cfg("fig20")["kappa"], fig20_K()
+    r = rows("fig20", "b", exact="as printed, Eq. (62)")
+    r = r[(r.y > 0.05)].sort_values("x")
+    th, om = r.x.to_numpy(), r.y.to_numpy()
+    acc = om * np.gradient(om, th)
+    res = kap * acc + k * th * (th ** 2 - np.pi ** 2)
+    x = th / 2
+    (a, b), *_ = np.linalg.lstsq(np.c_[x, x ** 3], res, rcond=None)
+    return a / (np.pi ** 2 * k + 2 * kap), b / (2 * k + kap)
+
+
+# -- Figs. 17, 19: the closed-form thresholds --------------------------------------------------
+def fig17_coefficient():
+    """c of the corrected R = c sqrt2 theta3^3 cosh(pi Omega sqrt(kappa)/(2 theta3))/(3 pi kappa
+    Omega), from the table's R and the oracle theta3."""
+    c = cfg("fig17")
+    r = rows("fig17", "R", exact="corrected")
+    t3, kap, om = theta3(c["alpha"], c["beta"]), c["kappa"], r.x.to_numpy()
+    form = np.sqrt(2) * t3 ** 3 * np.cosh(np.pi * om * np.sqrt(kap) / (2 * t3)) / (
+        3 * np.pi * kap * om)
+    return r.y.to_numpy() / form
+
+
+def fig19_coefficient():
+    """c of the corrected R = (c/pi) sqrt(K1/kappa) cosh(pi Omega sqrt(kappa)/(2 sqrt K1)),
+    K1 = K(0) by the oracle."""
+    c = cfg("fig19")
+    k1, kap = K(0.0, c["alpha"], c["beta"], c["gamma"]), c["kappa"]
+    r = rows("fig19", "R", exact="corrected")
+    form = np.sqrt(k1 / kap) * np.cosh(np.pi * r.x.to_numpy() * np.sqrt(kap) / (2 * np.sqrt(k1)))
+    return np.pi * r.y.to_numpy() / form
+
+
+# -- Fig. 11 ----------------------------------------------------------------------------------
+def fig11_printed_set():
+    s = rows("fig11", "a", prefix="set").series
+    return np.array([int(x[3:].split(":")[0]) for x in s if "as printed" in x])
+
+
+CHECKS.update({
+    "fig05": {
+        "0.125": (lambda: np.r_[fig05_pen("b", "saddle", 0), fig05_pen("b", "saddle", np.pi),
+                               fig05_separatrix_levels("b"), fig05_pen("f", "saddle", 0)], "="),
+        "1.318": (lambda: rows("fig05", "b", exact="equilibrium:center").x.abs().to_numpy(), "="),
+        "1.125": (lambda: fig05_pen("f", "saddle", np.pi), "="),
+    },
+    "fig07": {
+        "0.811": (lambda: fig07_K_peak(1.5), "="),
+        "0.723": (lambda: fig07_center(1.5), "="),
+        "1.112": (lambda: fig07_K_peak(0.5), "="),
+        "1.318": (lambda: fig07_center(0.5), "="),
+    },
+    "fig08": {
+        "10⁻¹²": (fig08_max_K, "<="),
+        "40": (lambda: FIG08_DIGITS, "="),
+        "3.4·10⁻¹³": (fig08_max_K_digits, "="),
+        "0.1": (fig08_gamma_step, "="),
+        "5": (lambda: fig08_branches(0), "="),
+        "4": (lambda: [fig08_branches(g) for g in (0.5, 1, 1.5)], "="),
+        "1.781": (lambda: fig08_pitchfork(0.5, 1), "="),
+        "0.618": (lambda: fig08_pitchfork(1, 0), "="),
+        "1.618": (lambda: fig08_pitchfork(1, 1), "="),
+        "0.686": (lambda: fig08_pitchfork(1.5, 0), "="),
+    },
+    "fig09": {
+        "0.0625": (fig09_K2_top, "="),
+        "1.414": (lambda: fig09_K3_peak(1), "="),
+        "1.803": (lambda: fig09_K3_peak(1.5), "="),
+        "10⁻¹²": (fig09_ratio_vs_inverse_alpha_beta, "<="),
+        "0.33": (lambda: fig09_printed_ratio(1.5).min(), "="),
+        "1.33": (lambda: fig09_printed_ratio(1.5).max(), "="),
+        "3.2": (lambda: fig09_printed_ratio(0.25).min(), "="),
+        "5.3": (lambda: fig09_printed_ratio(0.25).max(), "="),
+    },
+    "fig11": {
+        "60": (lambda: landscape.DPS, "="),
+        "3": (fig11_printed_set, "="),
+    },
+    "fig16": {
+        "0.7227": (lambda: center_x("fig16"), "="),
+        "1.38": (fig16_height_ratio, "="),
+        "1.045": (lambda: 2 * center_x("fig16") ** 2, "="),
+        "0.984": (lambda: K(center_x("fig16"), *(cfg("fig16")[k] for k in ("alpha", "beta",
+                                                                           "gamma"))), "="),
+        "−0.522": (lambda: -center_x("fig16") ** 2, "="),
+        "−1.5": (lambda: K(rows("fig16", "b", exact="equilibrium:saddle").x.to_numpy(),
+                           *(cfg("fig16")[k] for k in ("alpha", "beta", "gamma"))), "="),
+    },
+    "fig17": {"4": (fig17_coefficient, "=")},
+    "fig18": {
+        "0.8333": (fig18_K1, "="),
+        "0.833": (lambda: fig18_K1() / cfg("fig18")["kappa"], "="),
+        "9.5": (fig18_too_tall, "="),
+        "−1.79": (fig18_K_pi, "="),
+        "−0.83": (lambda: -fig18_K1(), "="),
+    },
+    "fig19": {"8": (fig19_coefficient, "="), "4": (lambda: fig19_coefficient() / 2, "=")},
+    "fig20": {
+        "−0.0844": (fig20_K, "="),
+        "11.8": (lambda: np.pi ** 2 / (-fig20_K() * np.pi ** 2), "="),
+        "−2": (lambda: fig20_residual_coefficients()[0], "="),
+        "4": (lambda: fig20_residual_coefficients()[1], "="),
+    },
+})
 
 
 #: numbers of the audit's figure notes (FIGURE_EVIDENCE): row -> literal -> (value(), relation)
@@ -255,12 +523,7 @@ BACKLOG = {
         "10⁻¹² 10⁻⁷ 1.0728 0.738 1.0295 0.858"
     ).split(),
     "ext_melnikov_exact": "10".split(),
-    "ext_region_map": "10⁻⁹ 60 24 10⁻³ 1/16 1/16".split(),
-    "fig05": "0.125 1.318 0.125 0.125 1.125 0.125 1.125".split(),
-    "fig07": "0.811 0.723 1.112 1.318".split(),
-    "fig08": "40 3.4·10⁻¹³ 0.1 5 4 4 4 1.781 0.618 1.618 0.686".split(),
-    "fig09": "0.0625 1.414 1.803 2.4·10⁻¹² 0.33 1.33 3.2 5.3".split(),
-    "fig11": "60 3 28 30 3".split(),
+    "ext_region_map": "10⁻⁹ 60 10⁻³ 1/16 1/16".split(),
     "fig12": (
         "0.7227 0.125 1.125 10⁻¹² 7.5·10⁻⁵ 11.97 0.9375 6.455 0.145 1.272 14.57 3·10⁻¹¹ "
         "5.44 1.16 0.94 6.46 1.16 2.7 33 35"
@@ -274,11 +537,6 @@ BACKLOG = {
         "1.254 3.98 1.519 3.28 1.894 2.64 2.252 2.22 0.169 0.118 0.266 0.216 3/8 4.38 "
         "2.09 4.56 4.47 0.7"
     ).split(),
-    "fig16": "0.7227 0.7227 1.38 1.045 0.984 −0.522 −1.5".split(),
-    "fig17": "4".split(),
-    "fig18": "0.8333 0.833 9.5 −1.79 −0.83 −1.79".split(),
-    "fig19": "8 8 4".split(),
-    "fig20": "−0.0844 11.8 −2 4".split(),
 }
 
 
@@ -291,12 +549,17 @@ def _caption_numbers(name):
 
 
 def _check(literal, fn_rel):
+    """A check's function returns one value or several (every place the literal stands for);
+    each must satisfy the relation."""
     fn, rel = fn_rel
-    got = float(fn())
+    got = np.atleast_1d(np.asarray(fn(), dtype=float)).ravel()
     want = value_of(literal)
+    if got.size == 0 or not np.all(np.isfinite(got)):
+        return False, f"no finite value computed ({got})"
     if rel == "<=":
-        return got <= want * (1 + 1e-12), f"{got:.4g} > {literal}"
-    return abs(got - want) <= half_unit(literal) * (1 + 1e-9), f"{got:.10g} is not {literal}"
+        return bool(np.all(got <= want * (1 + 1e-12))), f"{got.max():.4g} > {literal}"
+    bad = got[np.abs(got - want) > half_unit(literal) * (1 + 1e-9)]
+    return bad.size == 0, f"{', '.join(f'{g:.10g}' for g in bad[:5])} is not {literal}"
 
 
 CAPTION_NAMES = sorted(p.stem for p in CAPTIONS.glob("*.rst"))
