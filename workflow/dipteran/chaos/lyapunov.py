@@ -64,19 +64,23 @@ def rk4_step(period: float, steps_per_period: int = STEPS_PER_PERIOD, dt_max: fl
     return period / n
 
 
-def _renormalise(Phi, Q):
-    """Gram-Schmidt of the columns of Phi @ Q for every row: new Q (N, 2, 2), ln|R_ii| (N, 2).
+def _renormalise(P, Q):
+    """Gram-Schmidt of the columns of Phi @ Q for every row, both as (N, 4) row-major 2 x 2
+    blocks (p00, p01, p10, p11): the new Q (N, 4) and ln|R_ii| (N, 2).
 
-    Elementwise arithmetic only (no LAPACK), so a row's bits do not depend on its neighbours."""
-    A = np.einsum("nij,njk->nik", Phi, Q)
-    a0, a1 = A[:, :, 0], A[:, :, 1]
-    r00 = np.sqrt(a0[:, 0] ** 2 + a0[:, 1] ** 2)
-    q0 = a0 / r00[:, None]
-    r01 = q0[:, 0] * a1[:, 0] + q0[:, 1] * a1[:, 1]
-    b = a1 - r01[:, None] * q0
-    r11 = np.sqrt(b[:, 0] ** 2 + b[:, 1] ** 2)
-    q1 = b / r11[:, None]
-    return np.stack([q0, q1], axis=2), np.log(np.column_stack([r00, r11]))
+    Elementwise arithmetic only (+, *, /, sqrt correctly rounded; no LAPACK), so a row's bits
+    do not depend on the other rows of its call: the basis of chunk-size-independent maps."""
+    a00 = P[:, 0] * Q[:, 0] + P[:, 1] * Q[:, 2]
+    a10 = P[:, 2] * Q[:, 0] + P[:, 3] * Q[:, 2]
+    a01 = P[:, 0] * Q[:, 1] + P[:, 1] * Q[:, 3]
+    a11 = P[:, 2] * Q[:, 1] + P[:, 3] * Q[:, 3]
+    r00 = np.sqrt(a00 * a00 + a10 * a10)
+    q00, q10 = a00 / r00, a10 / r00
+    r01 = q00 * a01 + q10 * a11
+    b0, b1 = a01 - r01 * q00, a11 - r01 * q10
+    r11 = np.sqrt(b0 * b0 + b1 * b1)
+    return (np.column_stack([q00, b0 / r11, q10, b1 / r11]),
+            np.log(np.column_stack([r00, r11])))
 
 
 def batch_means(increments, period, segments):
@@ -106,10 +110,9 @@ def spectrum_rows(pars: np.ndarray, y0s: np.ndarray, periods: int, transient: in
     n = len(pars)
     y = np.empty((n, 6))
     y[:, :2] = y0s
-    period = 2 * np.pi / pars[0, 6]
-    grid = np.array([0.0, period])
+    grid = np.array([0.0, 2 * np.pi / pars[0, 6]])
     out = np.empty((n, 2, 6))
-    Q = np.broadcast_to(np.eye(2), (n, 2, 2)).copy()
+    Q = np.tile([1.0, 0.0, 0.0, 1.0], (n, 1))
     inc = np.empty((periods, n, 2))
     strobe = np.empty((periods + 1, n, 2)) if strobe_every else None
     for k in range(transient + periods):
@@ -118,7 +121,7 @@ def spectrum_rows(pars: np.ndarray, y0s: np.ndarray, periods: int, transient: in
         y[:, 2:] = (1.0, 0.0, 0.0, 1.0)
         kernels.rk4_ensemble(y, pars, grid, dt, out)
         y[:] = out[:, 1]
-        Q, logs = _renormalise(y[:, 2:].reshape(n, 2, 2), Q)
+        Q, logs = _renormalise(y[:, 2:], Q)
         if k >= transient:
             inc[k - transient] = logs
             if strobe is not None:
@@ -152,14 +155,14 @@ def lyapunov(p: Params, y0, periods: int, transient: int = 200, method: str = "r
         if not np.all(np.isfinite(inc)):
             raise RuntimeError(f"lyapunov: {kernels.STATUS[kernels.NOT_FINITE]}")
     else:
-        Q = np.eye(2)[None]
+        Q = np.array([[1.0, 0.0, 0.0, 1.0]])
         inc, strobe, nfev = np.empty((periods, 2)), np.empty((periods + 1, 2)), 0
         for k in range(transient + periods):
             if k == transient:
                 strobe[0] = y
             tr = simulate(p, y, T, t_eval=[T], rtol=rtol, atol=atol, tangent=True)
             y, nfev = tr.y[-1], nfev + tr.nfev
-            Q, logs = _renormalise(tr.Phi[-1][None], Q)
+            Q, logs = _renormalise(tr.Phi[-1].reshape(1, 4), Q)
             if k >= transient:
                 inc[k - transient], strobe[k - transient + 1] = logs[0], y
     lam, err = batch_means(inc, T, segments)
