@@ -5,7 +5,7 @@ a handheld dynamometer on a 100 mm lever reads the holding moment (noise 0.05 N,
 0.01 N), each angle approached from below (up) and from above (down), the friction opposing.
 Free releases: the wings are held at an angle, released from rest, and tracked by a camera
 (240 frames/s, ~1 % of frames dropped, angle noise 0.1 deg quantised to 0.1 deg, a zero
-drift of 0.3 deg/s, a tracking window that clips angles below -130 deg).  Forced sweeps: a
+drift of 0.3 deg/s, a tracking window that clips angles below -125 deg).  Forced sweeps: a
 moment m0 sin(2 pi f t) drives the bench at stepped f, up then down; the camera record of
 each step gives its steady amplitude by `processing.steady_amplitude`.  Every file says
 `synthetic: true`.  Deterministic: one seed.
@@ -29,7 +29,7 @@ ANGLE_SET_NOISE = np.radians(0.3)            # protractor placement (rad)
 FPS, DROP = 240.0, 0.01
 CAM_NOISE, CAM_RES = np.radians(0.1), np.radians(0.1)
 DRIFT = np.radians(0.3)    # rad/s
-CLIP_LOW = np.radians(-130.0)
+CLIP_LOW = np.radians(-125.0)
 HOLD = 0.1                 # s held before the release
 
 
