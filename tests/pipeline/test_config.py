@@ -325,4 +325,6 @@ def test_snakemake_dry_run_accepts_shipped_config(clone):
     proc = _snakemake(clone, "-n")
     out = proc.stdout + proc.stderr
     assert proc.returncode == 0, out[-3000:]
-    assert "invalid configuration" not in out and "report" in proc.stdout
+    assert "invalid configuration" not in out
+    for target in ("fig02", "fig04", "audit", "derivations", "report"):
+        assert target in proc.stdout

@@ -243,13 +243,9 @@ def clean_clone(tmp_path_factory):
     return tracked_copy(tmp_path_factory.mktemp("clean-clone"))
 
 
-def test_dry_run_and_lint(clean_clone):
-    """`snakemake -n` plans the whole DAG; `--lint` asks only for conda/container directives
-    (the pinned lock file manages the environment instead)."""
-    dry = _snakemake(clean_clone, "-n", "--cores", "1")
-    assert dry.returncode == 0, dry.stderr[-3000:]
-    for target in ("fig02", "fig04", "audit", "derivations", "report"):
-        assert target in dry.stdout
+def test_lint(clean_clone):
+    """`--lint` asks only for conda/container directives (the pinned lock file manages the
+    environment instead); the dry run of the shipped config is tests/pipeline/test_config.py's."""
     lint = _snakemake(clean_clone, "--lint")
     lints = [ln.strip() for ln in (lint.stdout + lint.stderr).splitlines()
              if ln.strip().startswith("* ")]
