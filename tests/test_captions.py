@@ -16,6 +16,7 @@ The mechanism, for every figure (present and future):
     longer in the caption (so the backlog only shrinks).  A new figure starts with an empty
     backlog.
 """
+import inspect
 import math
 import re
 from functools import lru_cache
@@ -26,9 +27,13 @@ import numpy as np
 import pandas as pd
 import pytest
 import yaml
+from scipy.integrate import solve_ivp
+from scipy.optimize import minimize_scalar
 
+import dipteran
 from dipteran.audit.statics import FIGURE_EVIDENCE
 from dipteran.bifurcation import sets
+from dipteran.free import conservative
 from dipteran.statics import landscape
 from oracles import K, M, PEN, theta3
 
@@ -42,7 +47,7 @@ NUMBER = re.compile(r"(?<![\w.⁰¹²³⁴⁵⁶⁷⁸⁹⁻·/])[−-]?(?:\d+(?
                     r"|10[⁻⁰¹²³⁴⁵⁶⁷⁸⁹]+)(?:/\d+)?(?!\.?\d|[\w⁰¹²³⁴⁵⁶⁷⁸⁹⁻·])")
 #: references and code, removed before numbers are read
 NOT_NUMBERS = [r"``[^`]*``", r"`[^`]*`", r"Eqs?\.\s*\([^)]*\)(?:\s*(?:[–-]|and|,)\s*\([^)]*\))*",
-               r"Eqs?\.\s*\d+[a-z]?\b",
+               r"Eqs?\.\s*\d+[a-z]?\b", r"\brows?\s+\d+(?:\s*[–-]\s*\d+)?",
                r"\(\d+[a-z]?\)(?:\s*[–-]\s*\(\d+[a-z]?\))?", r"Figs?\.\s*\d+(?:\s*[–-]\s*\d+)?",
                r"Sec(?:tion|\.)s?\s*[\d.]+", r"Table\s*\d+", r"\b(?:fig|ext_)\w*",
                r"tests/\S+"]
@@ -291,7 +296,6 @@ def fig07_K_peak(alpha):
     r = r[r.x > 0]
     x0 = r.x.to_numpy()[np.nanargmax(r.y.to_numpy())]
     h = np.diff(r.x.to_numpy()).max()
-    from scipy.optimize import minimize_scalar
     res = minimize_scalar(lambda th: -K(th, alpha, c["beta"], c["panels"][0]["gamma"]),
                           bounds=(x0 - 2 * h, x0 + 2 * h), method="bounded",
                           options={"xatol": 1e-10})
@@ -501,6 +505,200 @@ CHECKS.update({
 })
 
 
+# -- independent periods: event-located integration and quadrature of the oracle PEN ----------
+def event_period(p, th0, w0):
+    """Period by event location (scipy DOP853 on the oracle moment M, rtol 1e-13): the second
+    return of omega through 0 from a turning point, else the first return to theta0."""
+    al, be, ga, kap = p
+
+    def rhs(T, y):
+        return (y[1], -M(y[0], al, be, ga) / kap)
+
+    if w0 == 0.0:
+        ev = lambda T, y: y[1]
+    else:
+        ev = lambda T, y: y[0] - th0
+        ev.direction = np.sign(w0)
+    sol = solve_ivp(rhs, (0.0, 100.0), (th0, w0), method="DOP853", rtol=1e-13, atol=1e-14,
+                    events=ev)
+    times = [t for t in sol.t_events[0] if t > 1e-6]
+    return times[1] if w0 == 0.0 else times[0]
+
+
+def symmetric_well_period(al, be, ga, kap, center, H=None, u=None, dps=30):
+    """T = 4 int_0^u dtheta / sqrt(2 (H - PEN)/kappa) in a well symmetric about `center` (0 or
+    pi at gamma = 0), with theta = center + u sin(phi): no turning-point singularity.  Given H,
+    the turning point u is found by bisection-type root finding near a bracket of H; given u,
+    H = PEN(center + u).  Returns (T, u)."""
+    with mpmath.workdps(dps):
+        pen = lambda d: PEN(center + d, al, be, ga, lib=mpmath)
+        if u is None:
+            H = mpmath.mpf(H)
+            grid = np.linspace(1e-9, np.pi, 2001)
+            vals = np.array([float(pen(mpmath.mpf(g)) - H) for g in grid])
+            k = int(np.flatnonzero(np.sign(vals[1:]) != np.sign(vals[:-1]))[0])
+            u = mpmath.findroot(lambda d: pen(d) - H, (grid[k], grid[k + 1]), solver="illinois")
+        else:
+            u = mpmath.mpf(u)
+            H = pen(u)
+        f = lambda phi: u * mpmath.cos(phi) / mpmath.sqrt(2 * abs(H - pen(u * mpmath.sin(phi))) / kap)
+        return float(4 * mpmath.quad(f, [0, mpmath.pi / 4, mpmath.pi / 2],
+                                     method="gauss-legendre")), float(u)
+
+
+# -- Fig. 12 ----------------------------------------------------------------------------------
+def fig12_params():
+    c = cfg("fig12")
+    return c["alpha"], c["beta"], c["gamma"], c["kappa"]
+
+
+def fig12_start(ic):
+    r = rows("fig12", "a", exact=f"full:{ic}")
+    return r.y.iloc[0], r.z.iloc[0]
+
+
+def fig12_period(ic):
+    return event_period(fig12_params(), *fig12_start(ic))
+
+
+def fig12_period_agreement():
+    """dipteran.period (the caption's source of the periods) against event location."""
+    p = dipteran.Params(*fig12_params())
+    return max(abs(dipteran.period(p, *fig12_start(ic)).period / fig12_period(ic) - 1)
+               for ic in ("0.01,0", "0.5,0", "0,0.2"))
+
+
+def fig12_H(ic):
+    (th, w), (al, be, ga, kap) = fig12_start(ic), fig12_params()
+    return kap * w ** 2 / 2 + PEN(th, al, be, ga)
+
+
+def fig12_theta_peak(ic, mode="max"):
+    r = rows("fig12", "c", exact=f"full:{ic}")
+    return vertex(r.x, r.y if mode == "max" else -r.y)[1] * (1 if mode == "max" else -1)
+
+
+def fig12_printed_k(ic):
+    """the printed modulus from the model's H: (1 - |alpha - beta|)^2/(2H) for (35), its inverse
+    for (34)."""
+    al, be = fig12_params()[:2]
+    k = (1 - abs(al - be)) ** 2 / (2 * fig12_H(ic))
+    return k if ic == "0.5,0" else 1 / k
+
+
+def fig12_printed_period():
+    """mean spacing of the maxima of the printed (35) curve."""
+    r = rows("fig12", "c", prefix="as printed, Eq. (35)")
+    x, y = r.x.to_numpy(), r.y.to_numpy()
+    i = np.flatnonzero((y[1:-1] > y[:-2]) & (y[1:-1] >= y[2:])) + 1
+    tops = [vertex(x[k - 1:k + 2], y[k - 1:k + 2])[0] for k in i]
+    return np.diff(tops).mean()
+
+
+def fig12_printed_speed():
+    r = rows("fig12", "c", prefix="as printed")
+    return max(np.abs(np.gradient(g.y.to_numpy(), g.x.to_numpy())).max()
+               for _, g in r.groupby("series"))
+
+
+# -- Fig. 13 ----------------------------------------------------------------------------------
+def asserted_tolerance(test_file, needle):
+    """The tolerance a cited test asserts on the line containing `needle` (``< tol`` or
+    ``rel=tol``): a caption's "to 10^-n (tests/...)" is the test's claim, not the table's (the
+    10-digit table cannot resolve it)."""
+    line = next(ln for ln in (ROOT / test_file).read_text().splitlines() if needle in ln)
+    return float(re.search(r"(?:<|rel=)\s*([\d.]+e-?\d+)", line).group(1))
+
+
+# -- Fig. 14 ----------------------------------------------------------------------------------
+def fig14_branch(point, kind, panel=None):
+    panel = panel or ("b" if point in ("alpha=1,beta=1.5", "alpha=0.6,beta=0.7") else "a")
+    return rows("fig14", panel, exact=f"{point}:{kind}").sort_values("z")
+
+
+def fig14_period_accuracy():
+    """2 pi/Omega of the table against an independent quadrature at the table's H, on the
+    in-well branches of the single wells (symmetric about their center), relative."""
+    c = cfg("fig14")
+    worst = 0.0
+    for (al, be), center in (((2.5, 1.0), 0.0), ((0.5, 2.0), 0.0), ((0.3, 0.4), np.pi)):
+        b = fig14_branch(f"alpha={al:g},beta={be:g}", "in-well")
+        for om, A, H in zip(b.x.iloc[2:-3], b.y.iloc[2:-3], b.z.iloc[2:-3]):
+            T, u = symmetric_well_period(al, be, c["gamma"], c["kappa"], center, H)
+            worst = max(worst, abs(T * om / (2 * np.pi) - 1), abs(u / A - 1))
+    return worst
+
+
+def fig14_start(point):
+    return fig14_branch(point, "in-well").x.iloc[0]
+
+
+@lru_cache(maxsize=None)
+def fig14_peak(point, what):
+    """the largest Omega of an in-well backbone (single well, symmetric about its center) and
+    its A_f: maximised over the amplitude by the independent quadrature, between the table's
+    neighbours of its top sample (the 15 samples are too coarse for the written digits)."""
+    c = cfg("fig14")
+    al, be = (float(v.split("=")[1]) for v in point.split(","))
+    center = np.pi if K(np.pi, al, be, c["gamma"]) > 0 else 0.0
+    b = fig14_branch(point, "in-well").sort_values("y")
+    i = int(np.argmax(b.x.to_numpy()))
+    lo, hi = b.y.iloc[i - 1], b.y.iloc[i + 1]
+    om = lambda u: 2 * np.pi / symmetric_well_period(al, be, c["gamma"], c["kappa"], center,
+                                                     u=u)[0]
+    res = minimize_scalar(lambda u: -om(u), bounds=(lo, hi), method="bounded",
+                          options={"xatol": 1e-6})
+    return {"Omega": -res.fun, "A": res.x}[what]
+
+
+def fig14_levels(point):
+    """the separatrix levels bounding the cross-well energies."""
+    z = fig14_branch(point, "cross-well").z
+    return z.min(), z.max()
+
+
+CHECKS.update({
+    "fig12": {
+        "0.7227": (lambda: theta3(*fig12_params()[:3]), "="),
+        "0.125": (lambda: min(level(s) for s in rows("fig12", "b").series.unique()), "="),
+        "1.125": (lambda: max(level(s) for s in rows("fig12", "b").series.unique()), "="),
+        "10⁻¹²": (lambda: inspect.signature(conservative.trajectory).parameters["rtol"].default,
+                  "="),
+        "7.5·10⁻⁵": (lambda: PEN(0.0, *fig12_params()[:3]) - fig12_H("0.01,0"), "="),
+        "11.97": (lambda: fig12_period("0.01,0"), "="),
+        "0.9375": (lambda: fig12_theta_peak("0.5,0"), "="),
+        "6.455": (lambda: fig12_period("0.5,0"), "="),
+        "0.145": (lambda: fig12_H("0,0.2"), "="),
+        "1.272": (lambda: fig12_theta_peak("0,0.2"), "="),
+        "14.57": (lambda: fig12_period("0,0.2"), "="),
+        "3·10⁻¹¹": (fig12_period_agreement, "<="),
+        "5.44": (lambda: fig12_printed_k("0.5,0"), "="),
+        "1.16": (lambda: [fig12_printed_period(), fig12_printed_k("0,0.2")], "="),
+        "0.94": (lambda: fig12_theta_peak("0.5,0"), "="),
+        "6.46": (lambda: fig12_period("0.5,0"), "="),
+        "2.7": (fig12_printed_speed, "="),
+    },
+    "fig13": {"10⁻¹⁰": (lambda: asserted_tolerance("tests/free/test_conservative.py",
+                                                  "small_amplitude_period(p, th_c)"), "=")},
+    "fig14": {
+        "10⁻¹²": (fig14_period_accuracy, "<="),
+        "0.125": (lambda: fig14_levels("alpha=1,beta=1.5")[0], "="),
+        "1.125": (lambda: fig14_levels("alpha=1,beta=1.5")[1], "="),
+        "0.045": (lambda: fig14_levels("alpha=0.6,beta=0.7")[0], "="),
+        "0.405": (lambda: fig14_levels("alpha=0.6,beta=0.7")[1], "="),
+        "0.913": (lambda: fig14_start("alpha=2.5,beta=1"), "="),
+        "1.048": (lambda: fig14_peak("alpha=2.5,beta=1", "Omega"), "="),
+        "1.19": (lambda: fig14_peak("alpha=2.5,beta=1", "A"), "="),
+        "0.577": (lambda: fig14_start("alpha=0.5,beta=2"), "="),
+        "0.605": (lambda: fig14_peak("alpha=0.5,beta=2", "Omega"), "="),
+        "1.08": (lambda: fig14_peak("alpha=0.5,beta=2", "A"), "="),
+        "0.227": (lambda: fig14_start("alpha=0.3,beta=0.4"), "="),
+        "0.294": (lambda: fig14_peak("alpha=0.3,beta=0.4", "Omega"), "="),
+        "2.59": (lambda: fig14_peak("alpha=0.3,beta=0.4", "A"), "="),
+    },
+})
+
+
 #: numbers of the audit's figure notes (FIGURE_EVIDENCE): row -> literal -> (value(), relation)
 NOTE_CHECKS = {
     "15": {"1e-12": (fig06_branch_moment, "<=")},
@@ -524,15 +722,6 @@ BACKLOG = {
     ).split(),
     "ext_melnikov_exact": "10".split(),
     "ext_region_map": "10⁻⁹ 60 10⁻³ 1/16 1/16".split(),
-    "fig12": (
-        "0.7227 0.125 1.125 10⁻¹² 7.5·10⁻⁵ 11.97 0.9375 6.455 0.145 1.272 14.57 3·10⁻¹¹ "
-        "5.44 1.16 0.94 6.46 1.16 2.7 33 35"
-    ).split(),
-    "fig13": "10⁻¹⁰".split(),
-    "fig14": (
-        "10⁻¹² 0.125 1.125 0.045 0.405 0.913 1.047 1.27 0.577 0.603 0.90 0.227 0.294 2.56 "
-        "40 43"
-    ).split(),
     "fig15": (
         "1.254 3.98 1.519 3.28 1.894 2.64 2.252 2.22 0.169 0.118 0.266 0.216 3/8 4.38 "
         "2.09 4.56 4.47 0.7"
