@@ -125,3 +125,46 @@ for name in ("fig17", "fig19", "fig21", "ext_melnikov_exact"):
         continue
     t = pd.read_csv(csv)
     print(name, "panels", sorted(t.panel.unique()), "rows", len(t))
+
+# %% [markdown]
+# ## Is Melnikov right here? The first tangency of the saddle orbit's manifolds
+#
+# `D.tangency` grows the stable and unstable manifolds of the saddle's periodic orbit (shooting
+# on the stroboscopic map, Floquet eigenvectors) and finds the M0 where they first touch. Its
+# ratio to the first-order prediction xi R tends to 1 as xi -> 0.
+
+# %%
+rows = []
+for orbit in ("homoclinic", "heteroclinic"):
+    R = D.melnikov_threshold(p, 1.0, orbit)
+    for x in (0.1, 0.05, 0.02):
+        tg = D.tangency(p.replace(xi=x), 1.0, orbit, guess=x * R)
+        rows.append({"orbit": orbit, "xi": x, "tangency M0": tg.M0, "error": tg.error,
+                     "xi R": x * R, "ratio": tg.M0 / (x * R)})
+pd.DataFrame(rows)
+
+# %% [markdown]
+# ## Lyapunov exponents of a chaotic attractor, and Liouville's sum rule
+#
+# lambda_1 + lambda_2 is the time average of the trace -C(theta)/kappa of the Jacobian.
+
+# %%
+chaotic = p.replace(xi=0.1, M0=0.4, Omega=1.2)
+ex = D.lyapunov(chaotic, (0.5, 0.0), 2000, transient=200)
+print(f"lambda = {ex.exponents.round(4)} +- {ex.errors.round(4)} per unit T; "
+      f"Kaplan-Yorke dimension of the section {1 + ex.exponents[0] / abs(ex.exponents[1]):.3f}")
+th = np.angle(np.exp(1j * ex.strobe[:, 0]))
+plt.figure(figsize=(5, 4))
+plt.plot(th, ex.strobe[:, 1], ",k")
+plt.xlabel(r"$\theta$ (mod $2\pi$)")
+plt.ylabel(r"$\omega$")
+plt.title(r"stroboscopic section, $\Omega_0 = 1.2$, $M_0 = 0.4$, $\xi = 0.1$")
+
+# %%
+for name in ("ext_tangency", "ext_lyapunov_map", "ext_basins", "ext_poincare"):
+    csv = RESULTS / "data" / f"{name}.csv" if RESULTS else None
+    if csv is None or not csv.is_file():
+        print(f"{name}: no committed table (run snakemake {name}); skipping")
+        continue
+    t = pd.read_csv(csv)
+    print(name, "panels", sorted(t.panel.unique()), "rows", len(t))
