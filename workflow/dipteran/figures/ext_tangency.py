@@ -14,6 +14,7 @@ from dipteran.pipeline import plotting
 SECTION = "Section 5.3: chaos"
 COLORS = {"homoclinic": "C0", "heteroclinic": "C3"}
 MARKERS = {"homoclinic": "o", "heteroclinic": "s"}
+STRIDE = 8           # every 8th of the 4096 phases of d(tau) is drawn and tabulated
 FACTOR_STYLE = {0: dict(linestyle="--"), 1: dict(linestyle="-"), 2: dict(linestyle=":")}
 
 
@@ -29,10 +30,11 @@ def run(cfg: dict, out: dict):
             for j, f in enumerate(cfg["factors"]):
                 sep = separation(p.replace(M0=f * tg.M0, Omega=Om), orbit)
                 T = sep.saddle.period
-                ax.plot(sep.tau / T, sep.d, color=COLORS[orbit], **FACTOR_STYLE[j % 3],
+                tau, d = sep.tau[::STRIDE] / T, sep.d[::STRIDE]
+                ax.plot(tau, d, color=COLORS[orbit], **FACTOR_STYLE[j % 3],
                         label=rf"$M_0 = {f:g}\,M_0^{{t}}$")
-                frames.append(plotting.tidy(letter, f"d:factor={f:g}", sep.tau / T, sep.d,
-                                            np.full(sep.tau.shape, f * tg.M0)))
+                frames.append(plotting.tidy(letter, f"d:factor={f:g}", tau, d,
+                                            np.full(tau.shape, f * tg.M0)))
             ax.axhline(0.0, color="k", linewidth=0.8)
             what = r"$\omega$ at $\theta = \theta_3$" if orbit == "homoclinic" else r"$\omega$ at $\theta = 0$"
             ax.set(xlabel=r"crossing phase $\tau/T$", ylabel=f"separation $d$ ({what})",
