@@ -26,6 +26,7 @@ import mpmath
 import numpy as np
 import pandas as pd
 import pytest
+import sympy
 import yaml
 from scipy.integrate import solve_ivp
 from scipy.optimize import minimize_scalar
@@ -33,9 +34,10 @@ from scipy.optimize import minimize_scalar
 import dipteran
 from dipteran.audit.statics import FIGURE_EVIDENCE
 from dipteran.bifurcation import sets
+from dipteran.forced import sweep
 from dipteran.free import conservative
 from dipteran.statics import landscape
-from oracles import K, M, PEN, theta3
+from oracles import K, M, PEN, damping, theta3
 
 ROOT = Path(__file__).resolve().parents[1]
 CAPTIONS = ROOT / "workflow" / "report"
@@ -607,7 +609,7 @@ def asserted_tolerance(test_file, needle):
     ``rel=tol``): a caption's "to 10^-n (tests/...)" is the test's claim, not the table's (the
     10-digit table cannot resolve it)."""
     line = next(ln for ln in (ROOT / test_file).read_text().splitlines() if needle in ln)
-    return float(re.search(r"(?:<|rel=)\s*([\d.]+e-?\d+)", line).group(1))
+    return float(re.search(r"(?:<|rel=|abs=)\s*([\d.]+e-?\d+)", line).group(1))
 
 
 # -- Fig. 14 ----------------------------------------------------------------------------------
@@ -699,6 +701,168 @@ CHECKS.update({
 })
 
 
+# -- ext_forced_response ----------------------------------------------------------------------
+def efr_case(name):
+    return next(c for c in cfg("ext_forced_response")["cases"] if c["name"] == name)
+
+
+def efr_center(name):
+    c = efr_case(name)
+    return theta3(c["alpha"], c["beta"], c["gamma"]) if c["well"] == "theta3" else 0.0
+
+
+@lru_cache(maxsize=None)
+def efr_taylor(name):
+    """K1, K2, K3 of the oracle moment and c, e of the oracle damping about the well's
+    center (mpmath Taylor series at 30 digits)."""
+    c = efr_case(name)
+    th = mpmath.mpf(efr_center(name))
+    with mpmath.workdps(30):
+        m = mpmath.taylor(lambda u: M(th + u, c["alpha"], c["beta"], c["gamma"], lib=mpmath), 0, 3)
+        d = mpmath.taylor(lambda u: damping(th + u, c["alpha"], c["beta"], c["xi"], lib=mpmath),
+                          0, 2)
+    return tuple(float(v) for v in m[1:]), (float(d[0]), float(d[2]))
+
+
+def efr_fit(name, what):
+    (k1, k2, k3), (c0, e2) = efr_taylor(name)
+    kap, om = efr_case(name)["kappa"], np.sqrt(k1 / efr_case(name)["kappa"])
+    return {"Omega_n": om, "cubic": k3 / k1, "eps": k3 / k1 - lindstedt_quadratic() * k2 ** 2 / k1 ** 2,
+            "xi": c0 / (2 * kap * om), "eta": e2 / (2 * kap * om)}[what]
+
+
+@lru_cache(maxsize=1)
+def lindstedt_quadratic():
+    """The weight q of the quadratic term in the effective cubic K3/K1 - q K2^2/K1^2 of
+    u'' + K1 u + K2 u^2 + K3 u^3 = 0, by a second-order Lindstedt-Poincare expansion in sympy
+    (u = a cos tau + a^2 u2 + a^3 u3, w^2 = K1 + a^2 w2): the frequency shift w2 is (3/4) K1
+    times the effective cubic."""
+    a, tau, K1, K2, K3, w2 = sympy.symbols("a tau K1 K2 K3 w2")
+    u2, u3 = sympy.Function("u2")(tau), sympy.Function("u3")(tau)
+    u = a * sympy.cos(tau) + a ** 2 * u2 + a ** 3 * u3
+    res = sympy.expand((K1 + a ** 2 * w2) * u.diff(tau, 2) + K1 * u + K2 * u ** 2 + K3 * u ** 3)
+    o2 = res.coeff(a, 2)
+    sol2 = sympy.dsolve(o2, u2).rhs
+    sol2 = sol2.subs({s: 0 for s in sol2.free_symbols if s.name.startswith("C")})
+    o3 = sympy.expand(sympy.expand_trig(res.coeff(a, 3).subs(u2, sol2).doit()))
+    secular = sympy.integrate(o3 * sympy.cos(tau), (tau, 0, 2 * sympy.pi))
+    shift = sympy.solve(secular.subs(u3, 0).doit(), w2)[0]
+    eff = sympy.simplify(shift / (sympy.Rational(3, 4) * K1))
+    return float(-sympy.expand(eff).coeff(K2, 2) * K1 ** 2)
+
+
+def efr_rows(name, kind):
+    return R.csv("ext_forced_response")[lambda t: t.series == f"{name}:{kind}"]
+
+
+def efr_hb_order(name):
+    """the smallest tabulated H with max|r|/M0 below the configured tolerance, and the H of the
+    stored HB branches."""
+    r = efr_rows(name, "hb_residual")
+    h = r[r.y < cfg("ext_forced_response")["hb_tol"]].x.min()
+    named = {int(s.split(":")[1][4:]) for s in R.csv("ext_forced_response").series
+             if s.startswith(f"{name}:hb_H")}
+    return [h, *named]
+
+
+def efr_fold(name, k):
+    return np.sort(efr_rows(name, "fold").x.to_numpy())[k]
+
+
+def efr_jump(name, direction, what):
+    r = R.csv("ext_forced_response")
+    r = r[r.series.str.startswith(f"{name}:jump_{direction}:")]
+    return r[what].iloc[0]
+
+
+def efr_pd(k):
+    return np.sort(efr_rows("prototype_escape", "period_doubling").x.to_numpy())[::-1][k]
+
+
+def efr_pd_multiplier():
+    """the real multipliers at the stored 1T branch point nearest (in Omega and fundamental)
+    the first period doubling: the most negative one (two rows per point, in branch order)."""
+    pd_ = efr_rows("prototype_escape", "period_doubling").sort_values("x").iloc[-1]
+    best = None
+    for k in (0, 1):
+        b = efr_rows("prototype_escape", f"shooting_T1:{k}")
+        d = np.hypot(b.x.to_numpy() - pd_.x, b.y.to_numpy() - pd_.y)
+        i = int(np.argmin(d))
+        if best is None or d[i] < best[0]:
+            mu = efr_rows("prototype_escape", f"shooting_T1:{k}:multiplier").iloc[2 * i:2 * i + 2]
+            best = d[i], mu[mu.z == 0].y.min()
+    return best[1]
+
+
+def efr_escape_mean(where):
+    """mean theta over one period of the 2T orbit (two forcing periods) at the start and end of
+    the escape record of panel (f)."""
+    e = efr_rows("prototype_escape", "escape_theta")
+    x = e.x.to_numpy()
+    sel = x < x.min() + 2 if where == "start" else x > x.max() - 2
+    return e.y.to_numpy()[sel].mean()
+
+
+def efr_escape_time():
+    """forcing periods until theta first changes sign (leaves the well of theta3)."""
+    e = efr_rows("prototype_escape", "escape_theta")
+    return e.x.to_numpy()[np.argmax(e.y.to_numpy() < 0)]
+
+
+def efr_peak(name, kind, what):
+    r = efr_rows(name, kind)
+    return r.loc[r.y.idxmax(), what]
+
+
+CHECKS["ext_forced_response"] = {
+    "0.7227": (lambda: efr_center("prototype"), "="),
+    "10/9": (lindstedt_quadratic, "="),
+    "0.99216": (lambda: efr_fit("prototype", "Omega_n"), "="),
+    "−0.98810": (lambda: efr_fit("prototype", "eps"), "="),
+    "−0.93787": (lambda: efr_fit("prototype", "cubic"), "="),
+    "0.01984": (lambda: efr_fit("prototype", "xi"), "="),
+    "0.91287": (lambda: efr_fit("single_well", "Omega_n"), "="),
+    "0.94444": (lambda: efr_fit("single_well", "eps"), "="),
+    "0.152": (lambda: efr_fit("single_well", "eta"), "="),
+    "16": (lambda: efr_hb_order("prototype"), "="),
+    "20": (lambda: efr_hb_order("prototype_escape") + efr_hb_order("single_well"), "="),
+    "4": (lambda: inspect.signature(sweep.settle).parameters["max_multiple"].default, "="),
+    "0.940": (lambda: efr_jump("prototype", "up", "x"), "="),
+    "0.945": (lambda: efr_jump("prototype", "up", "z"), "="),
+    "0.943154": (lambda: efr_fold("prototype", 1), "="),
+    "0.870": (lambda: efr_jump("prototype", "down", "x"), "="),
+    "0.865": (lambda: efr_jump("prototype", "down", "z"), "="),
+    "0.868305": (lambda: efr_fold("prototype", 0), "="),
+    "0.929733": (lambda: efr_fold("prototype_escape", 0), "="),
+    "0.925": (lambda: efr_jump("prototype_escape", "up", "x"), "="),
+    "0.930": (lambda: efr_jump("prototype_escape", "up", "z"), "="),
+    "0.708530": (lambda: efr_pd(0), "="),
+    "−1": (efr_pd_multiplier, "="),
+    "0.705": (lambda: efr_jump("prototype_escape", "down", "x"), "="),
+    "0.701287": (lambda: efr_pd(1), "="),
+    "0.700": (lambda: efr_jump("prototype_escape", "down", "z"), "="),
+    "0.529": (lambda: efr_escape_mean("start"), "="),
+    "−0.723": (lambda: efr_escape_mean("end"), "="),
+    "10": (efr_escape_time, "="),
+    "1.033047": (lambda: efr_fold("single_well", 1), "="),
+    "1.030": (lambda: efr_jump("single_well", "up", "x"), "="),
+    "1.035": (lambda: efr_jump("single_well", "up", "z"), "="),
+    "0.990642": (lambda: efr_fold("single_well", 0), "="),
+    "0.995": (lambda: efr_jump("single_well", "down", "x"), "="),
+    "0.990": (lambda: efr_jump("single_well", "down", "z"), "="),
+    "10⁻⁷": (lambda: asserted_tolerance("tests/forced/test_harmonic_balance.py",
+                                        "w == pytest.approx(f.value"), "="),
+    "10⁻⁸": (lambda: asserted_tolerance("tests/forced/test_harmonic_balance.py",
+                                        "np.min(np.abs(mu - m))"), "="),
+    "10⁻²": (lambda: efr_rows("single_well", "sweep_up:settled").z.tolist()
+             + efr_rows("single_well", "sweep_down:settled").z.tolist(), "<="),
+    "1.0728": (lambda: efr_peak("single_well", "hb1_duffing_fit", "x"), "="),
+    "0.738": (lambda: efr_peak("single_well", "hb1_duffing_fit", "y"), "="),
+    "1.0295": (lambda: efr_peak("single_well", "shooting_T1:0", "x"), "="),
+    "0.858": (lambda: efr_peak("single_well", "shooting_T1:0", "y"), "="),
+}
+
+
 #: numbers of the audit's figure notes (FIGURE_EVIDENCE): row -> literal -> (value(), relation)
 NOTE_CHECKS = {
     "15": {"1e-12": (fig06_branch_moment, "<=")},
@@ -714,12 +878,6 @@ NOTE_CHECKS = {
 #: not yet checked, literally (may only shrink; see the module docstring)
 BACKLOG = {
     "ext_elliptic_error": "10⁻¹¹ 10⁻¹² 50 0.97 1.022 20 50".split(),
-    "ext_forced_response": (
-        "0.7227 10/9 0.99216 −0.98810 −0.93787 0.01984 0.91287 0.94444 0.152 16 20 20 4 "
-        "0.940 0.945 0.943154 0.870 0.865 0.868305 0.929733 0.925 0.930 0.708530 −1 0.705 "
-        "0.701287 0.705 0.700 0.534 −0.723 10 1.033047 1.030 1.035 0.990642 0.995 0.990 "
-        "10⁻¹² 10⁻⁷ 1.0728 0.738 1.0295 0.858"
-    ).split(),
     "ext_melnikov_exact": "10".split(),
     "ext_region_map": "10⁻⁹ 60 10⁻³ 1/16 1/16".split(),
     "fig15": (
