@@ -85,8 +85,9 @@ p = bench.fitted_params({**fs.values, **fd.values,
 fig, ax = plt.subplots()
 r = rels[0]
 model = identify.release_model(p, fs.values["bias"] / fs.values["sigma"], fd.values["mu"],
-                               r.theta_hold - fd.values["delta_cam"],
-                               r.T - fd.result.params["tau_0"].value) + fd.values["delta_cam"]
+                               r.theta_hold + fd.result.params["dth_0"].value - fd.values["delta_cam"],
+                               r.T - fd.result.params["tau_0"].value) + fd.values["delta_cam"] \
+    + fd.result.params["drift_0"].value * r.T
 ax.plot(r.T, r.theta, ".", ms=2, label=names[0])
 ax.plot(r.T, model, label="fitted model")
 ax.set(xlabel="T", ylabel="theta (rad)")

@@ -118,10 +118,6 @@ def test_release_fit_recovers_kappa_xi_mu_within_its_uncertainty():
             (name, fit.values[name], TRUTH[name], fit.stderr[name])
 
 
-@pytest.mark.slow
-@pytest.mark.xfail(reason="measured: kappa 80 %, but xi and mu ~0 %: the release fit of one "
-                          "in-well release is biased by ~2 sigma along the xi-mu trade-off "
-                          "(cause not found yet; see the issue-9 report)", strict=False)
 def test_release_68_percent_intervals_cover_the_truth_over_20_seeds():
     hits = []
     for seed in range(20):

@@ -186,7 +186,7 @@ def fit(processed: dict, cfg: dict, out: dict):
         fp = fd.result.params
         model = identify.release_model(
             p, bias, values["mu"], r.theta_hold + fp[f"dth_{i}"].value - values["delta_cam"],
-            r.T - fp[f"tau_{i}"].value) + values["delta_cam"]
+            r.T - fp[f"tau_{i}"].value) + values["delta_cam"] + fp[f"drift_{i}"].value * r.T
         stats.append({"data_set": f"release {name}", "model": "fitted",
                       **identify.statistics(r.theta, model, np.full(r.T.size, r.noise),
                                             len(fd.values) / len(rels) + 1)})

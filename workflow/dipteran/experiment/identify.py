@@ -13,8 +13,9 @@ from the sidecar's a < b.  Each reading is weighted by sqrt(u_M^2 + (K u_theta)^
 (effective variance, K = dM/dtheta, Eq. 18).
 
 Free releases: kappa, xi and the friction mu (units of system (10)), the camera's zero
-offset, and per release a release-time and an initial-angle correction (the hold is fitted
-with the swing); gamma and the bias are the static fit's,
+offset, and per release a release-time, an initial-angle and a zero-drift correction (the
+hold is fitted with the swing; the drift that processing removed from the rest at the end is
+refined, or found when the record does not end at rest); gamma and the bias are the static fit's,
 alpha and beta are refined with the static fit as a Gaussian prior (so its uncertainty
 propagates).  The model is integrated by the kernels (dipteran.simulate) half-swing by
 half-swing: between turning points sgn(omega) is constant, so the Coulomb moment and the bias
@@ -178,6 +179,7 @@ def _dynamic_params(releases, static, kappa0, xi0, mu0):
     for i, _ in enumerate(releases):
         ps.add(f"tau_{i}", 0.0, min=-2.0, max=2.0)
         ps.add(f"dth_{i}", 0.0, min=-0.1, max=0.1)
+        ps.add(f"drift_{i}", 0.0, min=-0.01, max=0.01)
     return ps
 
 
@@ -195,7 +197,7 @@ def fit_releases(releases: list[ReleaseData], static: dict, prior_cov, kappa0=1.
     def model(v, r: ReleaseData, i):
         p = base.replace(alpha=v["alpha"], beta=v["beta"], kappa=v["kappa"], xi=v["xi"])
         return release_model(p, bias, v["mu"], r.theta_hold + v[f"dth_{i}"] - v["delta_cam"],
-                             r.T - v[f"tau_{i}"]) + v["delta_cam"]
+                             r.T - v[f"tau_{i}"]) + v["delta_cam"] + v[f"drift_{i}"] * r.T
 
     def run(rels, start):
         def resid(ps):
