@@ -4,8 +4,9 @@
 # `inputs: {grid: results/chaos/JOB.csv}`, so the generic figure rule pulls it in.
 from dipteran.chaos import chunks as _chunks
 
-#: CPU minutes per grid point and fidelity, measured (for the `runtime` resource)
-_MINUTES_PER_POINT = {"ext_lyapunov_map": 2e-3, "ext_basins": 2e-5}
+#: CPU minutes per grid point at default fidelity for the `runtime` resource: measured 3.5e-4
+#: (map) and 6e-6 (basins) on one core, with a margin of 3; publication grids cost ~20x more
+_MINUTES_PER_POINT = {"ext_lyapunov_map": 1e-3, "ext_basins": 2e-5}
 
 
 def _chunk_files(wildcards):

@@ -27,7 +27,6 @@ from dipteran.integrate import kernels
 TAIL, SAMPLES = 4, 8
 LABELS = {0: "left well", 1: "right well", 2: "cross"}
 BOX = 5
-COLUMNS = ["index", "case", "theta0", "omega0", "label"]
 
 
 def axes(grid: dict, window: dict):
