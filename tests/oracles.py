@@ -36,6 +36,19 @@ def K(th, al, be, ga, lib=np):
             + (al * be * lib.sin(th)) ** 2 / d ** 1.5)
 
 
+@np.errstate(divide="ignore")                       # alpha = beta: K(0) = -inf
+def K0(al, be, ga, lib=np):
+    """K(0) in closed form: alpha beta (1 - 1/|alpha - beta|) + gamma (sqrt(D(0)) = |alpha -
+    beta|); zero on the bifurcation set B1."""
+    return al * be * (1 - 1 / lib.fabs(al - be)) + ga
+
+
+def Kpi(al, be, ga):
+    """K(pi) in closed form: -(alpha beta (1 - 1/(alpha + beta)) + gamma) (sqrt(D(pi)) = alpha
+    + beta; plain arithmetic, so any backend); zero on the bifurcation set B2."""
+    return -(al * be * (1 - 1 / (al + be)) + ga)
+
+
 def damping(th, al, be, xi, lib=np):
     """The damping coefficient of system (10): 2 xi (alpha beta sin theta)^2 / D (the
     spring-length rate squared, per theta-dot squared)."""

@@ -16,16 +16,7 @@ from dipteran.audit import free as free_audit
 from dipteran.core import printed
 from dipteran.free.printed_recipe import printed_recipe
 from dipteran.core.symbols import K, M0, T, omega, theta, theta_3, theta_4, xi, xi0
-
-
-def moment_oracle(th, al, be, ga):
-    D = (al - be) ** 2 + 4 * al * be * math.sin(th / 2) ** 2
-    return math.sin(th) * (al * be * (1 - 1 / math.sqrt(D)) + ga)
-
-
-def pen_oracle(th, al, be, ga):
-    D = (al - be) ** 2 + 4 * al * be * math.sin(th / 2) ** 2
-    return (math.sqrt(D) - 1) ** 2 / 2 + ga * (1 - math.cos(th))
+from oracles import M as M_oracle, PEN as PEN_oracle
 
 
 def test_printed_recipe_gives_half_the_period():
@@ -33,9 +24,9 @@ def test_printed_recipe_gives_half_the_period():
     event location (the second return of omega to 0, oracle right-hand side)."""
     p = dipteran.Params(1.0, 1.5)
     th0 = 0.5
-    rec = printed_recipe(p, pen_oracle(th0, 1.0, 1.5, 0.0))
-    sol = solve_ivp(lambda t, y: (y[1], -moment_oracle(y[0], 1.0, 1.5, 0.0)), (0, 20), (th0, 0.0),
-                    method="DOP853", rtol=1e-12, atol=1e-13, events=lambda t, y: y[1])
+    rec = printed_recipe(p, PEN_oracle(th0, 1.0, 1.5, 0.0, lib=math))
+    sol = solve_ivp(lambda t, y: (y[1], -M_oracle(y[0], 1.0, 1.5, 0.0, lib=math)), (0, 20),
+                    (th0, 0.0), method="DOP853", rtol=1e-12, atol=1e-13, events=lambda t, y: y[1])
     T_ode = [t for t in sol.t_events[0] if t > 1e-9][1]
     assert rec["T"] == pytest.approx(T_ode / 2, rel=1e-10)
     assert rec["Omega"] == pytest.approx(2 * (2 * math.pi / T_ode), rel=1e-10)
@@ -145,10 +136,10 @@ def test_evidence_rows_cover_the_free_vibration_parts():
 
 
 def test_the_pen_of_the_32_constraint_is_the_derived_one():
-    """_below uses model.derived()'s PEN: oracle pen_oracle at a point just above/below."""
+    """_below uses model.derived()'s PEN: oracle PEN_oracle at a point just above/below."""
     from dipteran.core.symbols import H, alpha, beta, gamma, theta
     pt = {alpha: 1.0, beta: 1.5, gamma: 0.3, theta: 0.8}
-    e0 = pen_oracle(0.8, 1.0, 1.5, 0.3)
+    e0 = PEN_oracle(0.8, 1.0, 1.5, 0.3, lib=math)
     assert free_audit._below({**pt, H: e0 + 2 * free_audit.EDGE})
     assert not free_audit._below({**pt, H: e0 + free_audit.EDGE / 2})
 

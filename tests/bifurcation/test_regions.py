@@ -1,6 +1,6 @@
 """Regions I-IV against brute-force equilibrium counting on grids.
 
-The oracle counts the roots of the moment, typed here from the geometry
+The oracle counts the roots of the moment, typed by hand from the geometry in tests/oracles.py
 (M = sin(theta) (alpha beta (1 - 1/sqrt(D)) + gamma), D the squared spring length), by sign
 changes on a grid in (0, pi) that is geometric near 0 and pi, reads each root's kind from the
 sign pattern (M from - to + as theta increases: a center), and names the region by the
@@ -13,24 +13,10 @@ import pytest
 import dipteran as D
 from dipteran import figures
 from dipteran.bifurcation.regions import LABELS, _label, region_map
+from oracles import CSV_REL, K0, Kpi, M
 
 ENDS = np.geomspace(1e-8, 0.05, 300)
 THETA = np.unique(np.concatenate([ENDS, np.linspace(0.05, np.pi - 0.05, 1500), np.pi - ENDS]))
-
-
-def moment(th, al, be, ga):
-    d = (al - be) ** 2 + 4 * al * be * np.sin(th / 2) ** 2
-    return np.sin(th) * (al * be * (1 - 1 / np.sqrt(d)) + ga)
-
-
-def K0(al, be, ga):
-    """K(0), by hand: alpha beta (1 - 1/|alpha - beta|) + gamma."""
-    with np.errstate(divide="ignore"):
-        return al * be * (1 - 1 / np.abs(al - be)) + ga
-
-
-def Kpi(al, be, ga):
-    return -(al * be * (1 - 1 / (al + be)) + ga)
 
 
 def brute_force_labels(al, be, ga):
@@ -38,7 +24,7 @@ def brute_force_labels(al, be, ga):
     out = []
     for a, b in zip(np.array_split(al, max(1, len(al) // 400)),
                     np.array_split(be, max(1, len(be) // 400))):
-        m = moment(THETA[None, :], a[:, None], b[:, None], ga)
+        m = M(THETA[None, :], a[:, None], b[:, None], ga)
         s = np.sign(m)
         changes = s[:, :-1] * s[:, 1:] < 0
         up = changes & (s[:, 1:] > 0)             # - to +: a minimum of PEN, a center
@@ -81,10 +67,10 @@ def test_region_map_matches_brute_force_counting(ga):
 
 def expand_runs(rows, alpha):
     """Grid points (alpha, beta, label) from the figure's run rows (x = first alpha, y = beta,
-    z = last alpha)."""
+    z = last alpha); the ends are CSV numbers, so a grid point within CSV_REL of one is in."""
     out = []
     for series, x0, y, x1 in zip(rows.series, rows.x, rows.y, rows.z):
-        for a in alpha[(alpha >= x0) & (alpha <= x1)]:
+        for a in alpha[(alpha >= x0 * (1 - CSV_REL)) & (alpha <= x1 * (1 + CSV_REL))]:
             out.append((a, y, series.removeprefix("region:")))
     return out
 

@@ -1,8 +1,9 @@
 """Pitchforks, the bifurcation sets B1, B2 and the zero-stiffness set B0 against oracles.
 
-The oracle is typed here from the geometry: D = (alpha - beta)^2 + 4 alpha beta sin^2(theta/2)
-is the squared spring length, M = sin(theta) (alpha beta (1 - 1/sqrt(D)) + gamma) the moment
-(dPEN/dtheta by hand), K its theta-derivative by hand, checked once against mpmath.diff. The
+The oracle is the geometry typed by hand in tests/oracles.py: D = (alpha - beta)^2
++ 4 alpha beta sin^2(theta/2) is the squared spring length, M = sin(theta) (alpha beta
+(1 - 1/sqrt(D)) + gamma) the moment (dPEN/dtheta by hand), K its theta-derivative by hand,
+checked once here against mpmath.diff; K0, Kpi are K(0), K(pi) in closed form. The
 closed-form pitchfork parameters are the roots of the quadratics that K(0) = 0 and K(pi) = 0
 become after multiplying by |alpha - beta| and alpha + beta (solved by hand below).
 """
@@ -15,32 +16,9 @@ import pytest
 import dipteran as D
 from dipteran.bifurcation.sets import bifurcation_sets, pitchforks, zero_set, zero_stiffness_curves
 from dipteran.core.numeric import evaluate_grid
+from oracles import K, K0, Kpi, M, PEN
 
 DPS = 40
-
-
-def D_mp(th, al, be):
-    return (al - be) ** 2 + 4 * al * be * mpmath.sin(th / 2) ** 2
-
-
-def M_mp(th, al, be, ga):
-    return mpmath.sin(th) * (al * be * (1 - 1 / mpmath.sqrt(D_mp(th, al, be))) + ga)
-
-
-def K_mp(th, al, be, ga):
-    """dM/dtheta by hand: cos * bracket + sin * alpha beta * (1/2) D^(-3/2) * 2 alpha beta sin."""
-    d = D_mp(th, al, be)
-    return (mpmath.cos(th) * (al * be * (1 - 1 / mpmath.sqrt(d)) + ga)
-            + (al * be * mpmath.sin(th)) ** 2 / d ** mpmath.mpf(1.5))
-
-
-def M_np(th, al, be, ga):
-    d = (al - be) ** 2 + 4 * al * be * np.sin(th / 2) ** 2
-    return np.sin(th) * (al * be * (1 - 1 / np.sqrt(d)) + ga)
-
-
-def PEN_mp(th, al, be, ga):
-    return (mpmath.sqrt(D_mp(th, al, be)) - 1) ** 2 / 2 + ga * (1 - mpmath.cos(th))
 
 
 def mpf(*v):
@@ -51,8 +29,8 @@ def test_hand_stiffness_oracle_is_the_derivative_of_the_moment():
     with mpmath.workdps(50):
         for th, al, be, ga in [(0.3, 1.0, 1.5, 0.0), (2.0, 0.4, 2.2, 0.7), (-1.1, 2.5, 1.0, -0.3)]:
             th, al, be, ga = mpf(th, al, be, ga)
-            fd = mpmath.diff(lambda x: M_mp(x, al, be, ga), th)
-            assert abs(fd - K_mp(th, al, be, ga)) < mpmath.mpf(10) ** -35
+            fd = mpmath.diff(lambda x: M(x, al, be, ga, lib=mpmath), th)
+            assert abs(fd - K(th, al, be, ga, lib=mpmath)) < mpmath.mpf(10) ** -35
 
 
 def quadratic_roots(a, b, c):
@@ -105,11 +83,11 @@ def test_pitchfork_is_a_simultaneous_zero_of_moment_and_stiffness(be, ga):
         with mpmath.workdps(DPS):
             th = mpmath.mpf(0) if f.set == "B1" else mpmath.pi
             al, b_, g_ = mpf(f.value, be, ga)
-            assert abs(M_mp(th, al, b_, g_)) < 1e-12
-            assert abs(K_mp(th, al, b_, g_)) < 1e-12
+            assert abs(M(th, al, b_, g_, lib=mpmath)) < 1e-12
+            assert abs(K(th, al, b_, g_, lib=mpmath)) < 1e-12
             # K crosses zero there (a bifurcation, not a touch)
             h = mpmath.mpf("1e-6")
-            assert K_mp(th, al - h, b_, g_) * K_mp(th, al + h, b_, g_) < 0
+            assert K(th, al - h, b_, g_, lib=mpmath) * K(th, al + h, b_, g_, lib=mpmath) < 0
 
 
 def nontrivial_roots(al, be, ga, n=4000):
@@ -117,11 +95,11 @@ def nontrivial_roots(al, be, ga, n=4000):
     is geometric near 0 and pi, where a pitchfork puts its small roots."""
     ends = np.geomspace(1e-9, 0.05, 400)
     th = np.unique(np.concatenate([ends, np.linspace(0.05, np.pi - 0.05, n), np.pi - ends]))
-    m = M_np(th, al, be, ga)
+    m = M(th, al, be, ga)
     out = []
     with mpmath.workdps(DPS):
         for i in np.flatnonzero(m[:-1] * m[1:] < 0):
-            out.append(mpmath.findroot(lambda x: M_mp(x, *mpf(al, be, ga)),
+            out.append(mpmath.findroot(lambda x: M(x, *mpf(al, be, ga), lib=mpmath),
                                        (mpmath.mpf(th[i]), mpmath.mpf(th[i + 1])),
                                        solver="anderson"))
     return out
@@ -156,8 +134,9 @@ def kinds_by_brute_force(al, be, ga):
         al_, be_, ga_ = mpf(al, be, ga)
         for th in [mpmath.mpf(0), mpmath.pi] + nontrivial_roots(al, be, ga):
             h = mpmath.mpf("1e-5")
-            p0 = PEN_mp(th, al_, be_, ga_)
-            up, dn = PEN_mp(th + h, al_, be_, ga_) - p0, PEN_mp(th - h, al_, be_, ga_) - p0
+            p0 = PEN(th, al_, be_, ga_, lib=mpmath)
+            up = PEN(th + h, al_, be_, ga_, lib=mpmath) - p0
+            dn = PEN(th - h, al_, be_, ga_, lib=mpmath) - p0
             assert up * dn > 0
             out[float(th)] = "center" if up > 0 else "saddle"
     return out
@@ -189,8 +168,7 @@ def test_pitchforks_along_gamma_and_beta():
     got = pitchforks(D.Params(al, be, 0.0), "gamma", -2.0, 0.5)
     # K(0) = 0 at gamma = -alpha beta (1 - 1/|alpha - beta|); K(pi) = 0 at
     # gamma = -alpha beta (1 - 1/(alpha + beta)): linear in gamma, by hand
-    want = sorted([("B1", -al * be * (1 - 1 / abs(al - be))), ("B2", -al * be * (1 - 1 / (al + be)))],
-                  key=lambda t: t[1])
+    want = sorted([("B1", -K0(al, be, 0.0)), ("B2", Kpi(al, be, 0.0))], key=lambda t: t[1])
     want = [(n, g) for n, g in want if -2.0 < g < 0.5]
     assert [f.set for f in got] == [n for n, _ in want]
     for f, (_, g) in zip(got, want):
@@ -228,7 +206,7 @@ def test_bifurcation_sets_lie_on_the_sets_and_miss_no_crossing(ga):
             th = mpmath.mpf(0) if name == "B1" else mpmath.pi
             for c in curves:
                 for al, be in c:
-                    assert abs(K_mp(th, *mpf(al, be, ga))) <= 1e-12, (name, al, be)
+                    assert abs(K(th, *mpf(al, be, ga), lib=mpmath)) <= 1e-12, (name, al, be)
     step = a[1] - a[0]
     for be in [0.13, 0.5, 1.1, 2.3]:
         for name, al in closed_form_alphas(be, ga):
@@ -236,12 +214,6 @@ def test_bifurcation_sets_lie_on_the_sets_and_miss_no_crossing(ga):
                 continue
             dist = min(np.min(np.hypot(c[:, 0] - al, c[:, 1] - be)) for c in sets[name])
             assert dist < 2 * step, (name, al, be)
-
-
-def K_np(th, al, be, ga):
-    d = (al - be) ** 2 + 4 * al * be * np.sin(th / 2) ** 2
-    return (np.cos(th) * (al * be * (1 - 1 / np.sqrt(d)) + ga)
-            + (al * be * np.sin(th)) ** 2 / d ** 1.5)
 
 
 B0_THETA = np.linspace(-np.pi, np.pi, 721)
@@ -256,7 +228,7 @@ def test_zero_stiffness_curves_satisfy_K_zero_to_1e12(ga):
     with mpmath.workdps(DPS):
         for c in curves:
             for th, al in c:
-                worst = max(worst, abs(K_mp(*mpf(th, al, 1.0, ga))))
+                worst = max(worst, abs(K(*mpf(th, al, 1.0, ga), lib=mpmath)))
     assert worst <= 1e-12
 
 
@@ -268,7 +240,7 @@ def test_zero_stiffness_curves_hold_every_root(ga):
     th = np.linspace(-np.pi, np.pi, 20001)
     step = np.hypot(B0_THETA[1] - B0_THETA[0], B0_ALPHA[1] - B0_ALPHA[0])
     for al in [0.11, 0.47, 0.83, 0.97, 1.21, 1.77, 2.33]:
-        k = K_np(th, al, 1.0, ga)
+        k = K(th, al, 1.0, ga)
         for i in np.flatnonzero(k[:-1] * k[1:] < 0):
             root = th[i]
             if abs(root) < 0.05 and abs(al - 1.0) < 0.05:

@@ -19,6 +19,7 @@ import dipteran
 from dipteran.core import model
 from dipteran.core.numeric import numpy_fn
 from dipteran.core.symbols import a, b, c, d, g, k, l, m, m0, omega0, phi, t
+from oracles import M, PEN
 
 # --- the Newtonian oracle --------------------------------------------------------------------
 
@@ -145,19 +146,7 @@ def test_dimensionless_rhs_matches_scaled_dimensional():
         assert abs(got - expected) <= tol, (P, theta, got, expected)
 
 
-# --- PEN / moment / stiffness oracles ----------------------------------------------------
-
-
-def pen_mp(th, al, be, ga):
-    """PEN = 1/2 (sqrt(D) - 1)^2 + gamma (1 - cos theta), D written stably."""
-    D = (al - be) ** 2 + 4 * al * be * mpmath.sin(th / 2) ** 2
-    return (mpmath.sqrt(D) - 1) ** 2 / 2 + ga * (1 - mpmath.cos(th))
-
-
-def moment_mp(th, al, be, ga):
-    """dPEN/dtheta typed from the geometry: sin(theta) (alpha beta (1 - 1/sqrt D) + gamma)."""
-    D = (al - be) ** 2 + 4 * al * be * mpmath.sin(th / 2) ** 2
-    return mpmath.sin(th) * (al * be * (1 - 1 / mpmath.sqrt(D)) + ga)
+# --- PEN / moment / stiffness against the oracles of tests/oracles.py (mpmath) ------------
 
 
 def random_statics(rng, n):
@@ -170,13 +159,17 @@ def random_statics(rng, n):
     return out
 
 
-def test_potential_matches_oracle_formula():
-    rng = np.random.default_rng(11)
-    for al, be, ga, th in random_statics(rng, 100):
+@pytest.mark.parametrize("name, oracle, seed, n, tol", [
+    ("potential", PEN, 11, 100, dict(rel=1e-12, abs=1e-13)),
+    ("moment", M, 5, 200, dict(rel=1e-11, abs=1e-12)),
+])
+def test_potential_and_moment_match_the_mpmath_oracle(name, oracle, seed, n, tol):
+    rng = np.random.default_rng(seed)
+    for al, be, ga, th in random_statics(rng, n):
         p = dipteran.Params(al, be, gamma=ga)
         with mpmath.workdps(30):
-            want = float(pen_mp(mpmath.mpf(th), al, be, ga))
-        assert float(dipteran.potential(th, p)) == pytest.approx(want, rel=1e-12, abs=1e-13)
+            want = float(oracle(mpmath.mpf(th), al, be, ga, lib=mpmath))
+        assert float(getattr(dipteran, name)(th, p)) == pytest.approx(want, **tol)
 
 
 def test_potential_derivative_is_moment():
@@ -189,25 +182,17 @@ def test_potential_derivative_is_moment():
         assert got == pytest.approx(fd, rel=1e-6, abs=1e-8), (al, be, ga, th)
 
 
-def test_moment_matches_oracle():
-    rng = np.random.default_rng(5)
-    for al, be, ga, th in random_statics(rng, 200):
-        p = dipteran.Params(al, be, gamma=ga)
-        with mpmath.workdps(30):
-            want = float(moment_mp(mpmath.mpf(th), al, be, ga))
-        assert float(dipteran.moment(th, p)) == pytest.approx(want, rel=1e-11, abs=1e-12)
-
-
 def test_stiffness_matches_high_precision_finite_difference():
     rng = np.random.default_rng(4)
     for al, be, ga, th in random_statics(rng, 150):
         p = dipteran.Params(al, be, gamma=ga)
         with mpmath.workdps(40):
             thm = mpmath.mpf(th)
-            want = mpmath.diff(lambda x: moment_mp(x, al, be, ga), thm, h=mpmath.mpf("1e-12"))
+            moment = lambda x: M(x, al, be, ga, lib=mpmath)
+            want = mpmath.diff(moment, thm, h=mpmath.mpf("1e-12"))
             # the oracle's own finite difference is itself converged
-            check = (moment_mp(thm + mpmath.mpf("1e-12"), al, be, ga)
-                     - moment_mp(thm - mpmath.mpf("1e-12"), al, be, ga)) / mpmath.mpf("2e-12")
+            check = (moment(thm + mpmath.mpf("1e-12"))
+                     - moment(thm - mpmath.mpf("1e-12"))) / mpmath.mpf("2e-12")
             assert abs(want - check) < mpmath.mpf("1e-18")
             want = float(want)
         got = float(dipteran.stiffness(th, p))
@@ -244,7 +229,8 @@ def test_hamiltonian_conserved_along_solve_ivp(case):
     # independent H oracle at the initial point
     with mpmath.workdps(30):
         H0 = float(case["kappa"] * mpmath.mpf(case["omega0"]) ** 2 / 2
-                   + pen_mp(mpmath.mpf(case["theta0"]), case["alpha"], case["beta"], case["gamma"]))
+                   + PEN(mpmath.mpf(case["theta0"]), case["alpha"], case["beta"], case["gamma"],
+                         lib=mpmath))
     assert H[0] == pytest.approx(H0, rel=1e-12, abs=1e-14)
     drift = np.max(np.abs(H - H[0])) / abs(H[0])
     assert drift <= 1e-9, drift
@@ -259,7 +245,7 @@ def test_theta3_exists_where_the_bracket_has_a_zero_brute_force():
     rng = np.random.default_rng(3)
     A, B, G = rng.uniform(0.1, 3, 400), rng.uniform(0.1, 3, 400), rng.uniform(0, 1.5, 400)
     th = np.linspace(1e-6, np.pi - 1e-6, 4001)[:, None]
-    b = A * B * (1 - 1 / np.sqrt(A**2 + B**2 - 2 * A * B * np.cos(th))) + G
+    b = M(th, A, B, G) / np.sin(th)                 # the bracket of the oracle moment
     oracle = (np.sign(b[:-1]) != np.sign(b[1:])).any(axis=0)
     got = np.array([evaluate_grid("theta3_exists", 0.0, alpha=a, beta=bb, gamma=g) > 0
                     for a, bb, g in zip(A, B, G)]).ravel()

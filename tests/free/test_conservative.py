@@ -1,12 +1,12 @@
 """Exact periods of the free conservative motion (dipteran.free.conservative) against independent
-routes: event-located ODE integration (scipy, a right-hand side typed here from the geometry),
-a second quadrature (Chebyshev substitution, potential typed here), the small-amplitude limit
+routes: event-located ODE integration (scipy, a right-hand side from the hand-typed geometry),
+a second quadrature (Chebyshev substitution, the hand-typed potential), the small-amplitude limit
 2 pi sqrt(kappa/K) and the logarithmic growth near a separatrix from the linearisation at the
 saddle.  No expected value is taken from the library.
 
 Oracle: PEN = 1/2 (sqrt(D) - 1)^2 + gamma (1 - cos theta), D = (alpha - beta)^2 + 4 alpha beta
 sin^2(theta/2), kappa theta'' = -PEN'(theta) -- the mechanism of Fig. 1(c) with KE = kappa
-omega^2/2 (README, "The physical reading").
+omega^2/2 (README, "The physical reading"); typed by hand in tests/oracles.py.
 """
 import math
 
@@ -17,25 +17,16 @@ from scipy.integrate import solve_ivp
 
 import dipteran
 from dipteran.free import conservative as C
+from oracles import M, PEN, theta3
 
 # -- the oracle --------------------------------------------------------------------------------
-
-
-def pen_oracle(th, al, be, ga, ctx=math):
-    D = (al - be) ** 2 + 4 * al * be * ctx.sin(th / 2) ** 2
-    return (ctx.sqrt(D) - 1) ** 2 / 2 + ga * (1 - ctx.cos(th))
-
-
-def moment_oracle(th, al, be, ga):
-    D = (al - be) ** 2 + 4 * al * be * math.sin(th / 2) ** 2
-    return math.sin(th) * (al * be * (1 - 1 / math.sqrt(D)) + ga)
 
 
 def stiffness_oracle(th, p):
     """K = PEN'' by a central difference of the oracle PEN at 40 digits."""
     with mpmath.workdps(40):
-        f = lambda x: pen_oracle(x, mpmath.mpf(p.alpha), mpmath.mpf(p.beta), mpmath.mpf(p.gamma),
-                                 ctx=mpmath)
+        f = lambda x: PEN(x, mpmath.mpf(p.alpha), mpmath.mpf(p.beta), mpmath.mpf(p.gamma),
+                          lib=mpmath)
         return float(mpmath.diff(f, mpmath.mpf(th), 2))
 
 
@@ -43,7 +34,7 @@ def ode_period(p, th0, w0, kind, t_max):
     """Period by event location: the first return to theta0 with the sign of omega0 (bounded
     orbits), or theta0 + 2 pi sign(omega0) (rotation); DOP853 at rtol 1e-12."""
     def rhs(T, y):
-        return (y[1], -moment_oracle(y[0], p.alpha, p.beta, p.gamma) / p.kappa)
+        return (y[1], -M(y[0], p.alpha, p.beta, p.gamma, lib=math) / p.kappa)
 
     if kind == "rotation":
         ev = lambda T, y: y[0] - (th0 + 2 * np.pi * np.sign(w0))
@@ -93,7 +84,7 @@ def test_period_quadrature_matches_second_quadrature(par, th0, w0, kind):
     orb = dipteran.period(p, th0, w0)
     with mpmath.workdps(40):
         al, be, ga, ka = (mpmath.mpf(v) for v in (p.alpha, p.beta, p.gamma, p.kappa))
-        P = lambda x: pen_oracle(x, al, be, ga, ctx=mpmath)
+        P = lambda x: PEN(x, al, be, ga, lib=mpmath)
         H = ka * mpmath.mpf(w0) ** 2 / 2 + P(mpmath.mpf(th0))
         if kind == "rotation":
             T = mpmath.quad(lambda x: mpmath.sqrt(ka / (2 * (H - P(x)))),
@@ -108,7 +99,7 @@ def test_period_quadrature_matches_second_quadrature(par, th0, w0, kind):
         assert abs(orb.period - float(T)) / float(T) < 1e-12
 
 
-@pytest.mark.parametrize("par, th_c", [((1.0, 1.5, 0.0, 1.0), math.acos(0.75)),
+@pytest.mark.parametrize("par, th_c", [((1.0, 1.5, 0.0, 1.0), theta3(1.0, 1.5)),
                                        ((2.5, 1.0, 0.5, 0.6), 0.0),
                                        ((0.3, 0.4, 0.02, 1.7), math.pi)])
 def test_small_amplitude_limit(par, th_c):
@@ -137,7 +128,7 @@ def test_turning_points_are_roots_of_the_oracle():
     p = dipteran.Params(1.0, 1.5, 0.3, 2.0)
     orb = dipteran.period(p, 0.0, -0.7)
     for th in orb.turning_points:
-        assert pen_oracle(th, p.alpha, p.beta, p.gamma) == pytest.approx(orb.energy, abs=1e-15)
+        assert PEN(th, p.alpha, p.beta, p.gamma, lib=math) == pytest.approx(orb.energy, abs=1e-15)
     assert orb.turning_points[0] == pytest.approx(-orb.turning_points[1], abs=1e-14)
     assert orb.amplitude == pytest.approx(orb.turning_points[1], abs=1e-14)
 
@@ -146,8 +137,8 @@ def test_turning_points_are_roots_of_the_oracle():
 
 def test_separatrix_energies_are_the_saddle_values():
     p = dipteran.Params(1.0, 1.5, 0.0, 1.0)   # saddles at 0 and pi
-    assert C.separatrix_energies(p) == pytest.approx([pen_oracle(0, 1, 1.5, 0),
-                                                      pen_oracle(math.pi, 1, 1.5, 0)], abs=1e-15)
+    assert C.separatrix_energies(p) == pytest.approx(
+        [PEN(0, 1, 1.5, 0, lib=math), PEN(math.pi, 1, 1.5, 0, lib=math)], abs=1e-15)
     q = dipteran.Params(0.5, 1.0)             # both saddles at the same level 1/8
     assert C.separatrix_energies(q) == pytest.approx([0.125], abs=1e-15)
 
@@ -163,7 +154,7 @@ def test_orbit_on_separatrix_through_a_turning_point_raises():
     """The outer turning point of the homoclinic loop, PEN(theta) = PEN(0), to double
     precision: the level is within the resolution of the inputs."""
     p = dipteran.Params(1.0, 1.5, 0.0, 1.0)
-    th = float(mpmath.findroot(lambda x: pen_oracle(x, 1, 1.5, 0, ctx=mpmath) - 0.125, 1.3))
+    th = float(mpmath.findroot(lambda x: PEN(x, 1, 1.5, 0, lib=mpmath) - 0.125, 1.3))
     with pytest.raises(ValueError, match="separatrix"):
         dipteran.period(p, th, 0.0)
 
@@ -172,7 +163,7 @@ def test_trajectory_started_on_separatrix_approaches_the_saddle():
     """From the outer turning point of the homoclinic loop of theta = 0, the distance to the
     saddle shrinks like exp(-lambda T), lambda = sqrt(|K(0)|/kappa) (linearisation)."""
     p = dipteran.Params(1.0, 1.5, 0.0, 2.0)
-    th = float(mpmath.findroot(lambda x: pen_oracle(x, 1, 1.5, 0, ctx=mpmath) - 0.125, 1.3))
+    th = float(mpmath.findroot(lambda x: PEN(x, 1, 1.5, 0, lib=mpmath) - 0.125, 1.3))
     lam = math.sqrt(abs(stiffness_oracle(0.0, p)) / p.kappa)
     times = np.linspace(0.0, 16.0, 801)
     theta, omega = C.trajectory(p, th, 0.0, times)
@@ -201,14 +192,14 @@ def test_log_growth_of_the_period_near_a_separatrix(par, th0_of_delta, passes):
     th_s, side = th0_of_delta(0)
     Ks = stiffness_oracle(th_s, p)
     c = passes * math.sqrt(p.kappa / abs(Ks))
-    H_s = pen_oracle(th_s, p.alpha, p.beta, p.gamma)
+    H_s = PEN(th_s, p.alpha, p.beta, p.gamma, lib=math)
     periods = []
     deltas = [1e-6, 1e-8]
     for d in deltas:
         if side == "above":   # start at the saddle with the kinetic energy d
             orb = dipteran.period(p, th_s, math.sqrt(2 * d / p.kappa))
         else:                 # start at rest on the well side where PEN = H_s - d
-            g = lambda x: pen_oracle(x, p.alpha, p.beta, p.gamma, ctx=mpmath) - (H_s - d)
+            g = lambda x: PEN(x, p.alpha, p.beta, p.gamma, lib=mpmath) - (H_s - d)
             start = th_s - 0.3 if th_s > 0 else th_s + 0.3
             orb = dipteran.period(p, float(mpmath.findroot(g, start)), 0.0)
         periods.append(orb.period)

@@ -5,7 +5,7 @@ here: kappa theta'' = a theta - b theta^3 (Duffing forms, Eqs. 50 and 60) or kap
 -K1 sin(theta - theta_c) (pendulum, Eq. 55).  The residual must be <= 1e-12, the initial
 condition must be reproduced, and the reported period must return the state; a DOP853
 integration of the same ODE is a second route.  The coefficients that the approximations take
-from the model are checked against an oracle potential typed here.
+from the model are checked against the oracle potential typed by hand in tests/oracles.py.
 """
 import math
 
@@ -16,6 +16,7 @@ from scipy.integrate import solve_ivp
 
 import dipteran
 from dipteran.free import elliptic as E
+from oracles import PEN, theta3
 
 DPS = 50
 
@@ -132,14 +133,12 @@ def test_invalid_inputs_raise():
 def K_oracle(th, p):
     with mpmath.workdps(40):
         al, be, ga = (mpmath.mpf(v) for v in (p.alpha, p.beta, p.gamma))
-        pen = lambda x: (mpmath.sqrt((al - be) ** 2 + 4 * al * be * mpmath.sin(x / 2) ** 2)
-                         - 1) ** 2 / 2 + ga * (1 - mpmath.cos(x))
-        return float(mpmath.diff(pen, mpmath.mpf(th), 2))
+        return float(mpmath.diff(lambda x: PEN(x, al, be, ga, lib=mpmath), mpmath.mpf(th), 2))
 
 
 def test_double_well_duffing_uses_theta3():
     p = dipteran.Params(1.0, 1.5, 0.0, 1.4)
-    th3 = math.acos((1 + 1.5**2 - 1) / (2 * 1.5))       # gamma = 0: sqrt(D) = 1
+    th3 = theta3(1.0, 1.5)                              # gamma = 0: sqrt(D) = 1
     sys = E.double_well_duffing(p)
     assert (sys.kappa, sys.b) == (1.4, 1.0)
     assert sys.a == pytest.approx(th3**2, rel=1e-14)
@@ -166,8 +165,7 @@ def test_printed_forms_use_the_printed_modulus():
     k > 1 here, where the real transformation must equal mpmath's complex continuation."""
     p = dipteran.Params(1.0, 1.5)
     th0 = 0.5
-    D = 1 + 1.5**2 - 2 * 1.5 * math.cos(th0)
-    H = (math.sqrt(D) - 1) ** 2 / 2
+    H = PEN(th0, 1.0, 1.5, 0.0, lib=math)
     form = E.printed_solution("35", p, th0)
     assert form.k == pytest.approx(0.25 / (2 * H), rel=1e-13)
     assert form.k > 1

@@ -1,9 +1,10 @@
 """The integration kernels (dipteran.integrate.kernels, dipteran.integrate) against independent routes.
 
-The oracle right-hand side below is typed here from the geometry of Fig. 1(c), not taken from
-the library: kappa theta'' + 2 xi (alpha beta sin theta)^2 / D theta'
-+ sin theta (alpha beta (1 - 1/sqrt D) + gamma) = M0 sin(Omega0 T + phi), with
-D = (alpha - beta)^2 + 4 alpha beta sin^2(theta/2).  It is integrated by scipy's solve_ivp.
+The oracle right-hand side below is built from the geometry of Fig. 1(c) typed by hand in
+tests/oracles.py, not taken from the library:
+kappa theta'' + 2 xi (alpha beta sin theta)^2 / D theta' + sin theta (alpha beta (1 - 1/sqrt D)
++ gamma) = M0 sin(Omega0 T + phi), with D = (alpha - beta)^2 + 4 alpha beta sin^2(theta/2).
+It is integrated by scipy's solve_ivp.
 """
 import math
 import os
@@ -18,6 +19,7 @@ from scipy.integrate import solve_ivp
 import dipteran as D
 from dipteran.core import codegen
 from dipteran.integrate import kernels
+from oracles import M, damping
 
 REPO = pathlib.Path(__file__).resolve().parents[2]
 TIGHT = dict(rtol=1e-12, atol=1e-12)
@@ -35,18 +37,15 @@ def oracle_rhs(p):
 
     def f(t, y):
         th, om = y[0], y[1]
-        Dl = (a - b) ** 2 + 4 * a * b * math.sin(th / 2) ** 2
-        damping = 2 * p.xi * (a * b * math.sin(th)) ** 2 / Dl
-        moment = math.sin(th) * (a * b * (1 - 1 / math.sqrt(Dl)) + p.gamma)
-        return [om, (p.M0 * math.sin(p.Omega * t + p.phi) - damping * om - moment) / p.kappa]
+        drag = damping(th, a, b, p.xi, lib=math)
+        moment = M(th, a, b, p.gamma, lib=math)
+        return [om, (p.M0 * math.sin(p.Omega * t + p.phi) - drag * om - moment) / p.kappa]
     return f
 
 
 def oracle_trace(theta, p):
     """trace J = d(omega')/d(omega) = -damping coefficient / kappa, from the oracle."""
-    a, b = p.alpha, p.beta
-    Dl = (a - b) ** 2 + 4 * a * b * np.sin(theta / 2) ** 2
-    return -2 * p.xi * (a * b * np.sin(theta)) ** 2 / Dl / p.kappa
+    return -damping(theta, p.alpha, p.beta, p.xi) / p.kappa
 
 
 def reference(p, y0, t_eval, **kw):

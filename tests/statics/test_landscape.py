@@ -1,8 +1,9 @@
 """Equilibria, stiffness, kinds, degenerate and cusp cases against a brute-force mpmath oracle.
 
-The oracle is typed here from the geometry, PEN = 1/2 (sqrt(D) - 1)^2 + gamma (1 - cos theta)
-with D = (alpha - beta)^2 + 4 alpha beta sin^2(theta/2); its roots are found by sign changes on
-a grid in (-pi, pi] and polished with mpmath.findroot -- no value is taken from the library.
+The oracle is the geometry typed by hand in tests/oracles.py, PEN = 1/2 (sqrt(D) - 1)^2
++ gamma (1 - cos theta) with D = (alpha - beta)^2 + 4 alpha beta sin^2(theta/2), evaluated in
+mpmath; its roots are found by sign changes on a grid in (-pi, pi] and polished with
+mpmath.findroot -- no value is taken from the library.
 """
 import itertools
 import math
@@ -13,36 +14,15 @@ import pytest
 
 import dipteran
 from dipteran.statics.landscape import cusp_limits
+from oracles import K0, Kpi, M, PEN
 
 DPS = 30
 
 
-def D_mp(th, al, be):
-    return (al - be) ** 2 + 4 * al * be * mpmath.sin(th / 2) ** 2
-
-
-def pen_mp(th, al, be, ga):
-    return (mpmath.sqrt(D_mp(th, al, be)) - 1) ** 2 / 2 + ga * (1 - mpmath.cos(th))
-
-
-def moment_mp(th, al, be, ga):
-    return mpmath.sin(th) * (al * be * (1 - 1 / mpmath.sqrt(D_mp(th, al, be))) + ga)
-
-
 def stiffness_mp(th, al, be, ga):
     with mpmath.workdps(40):
-        return mpmath.diff(lambda x: moment_mp(x, al, be, ga), mpmath.mpf(th),
+        return mpmath.diff(lambda x: M(x, al, be, ga, lib=mpmath), mpmath.mpf(th),
                            h=mpmath.mpf("1e-12"))
-
-
-def K0(al, be, ga):
-    """K(0) from the oracle: alpha beta (1 - 1/|alpha - beta|) + gamma (by hand, from M)."""
-    return al * be * (1 - 1 / abs(al - be)) + ga
-
-
-def Kpi(al, be, ga):
-    """K(pi) = -(alpha beta (1 - 1/(alpha + beta)) + gamma)."""
-    return -(al * be * (1 - 1 / (al + be)) + ga)
 
 
 def brute_force_roots(al, be, ga, n=1600):
@@ -52,21 +32,21 @@ def brute_force_roots(al, be, ga, n=1600):
         pi = mpmath.pi
         # grid -pi + 2 pi j / n, j = 1..n: j = n/2 is 0 and j = n is pi, both exact roots
         grid = [-pi + 2 * pi * j / n for j in range(1, n + 1)]
-        vals = [moment_mp(x, al, be, ga) for x in grid]
+        vals = [M(x, al, be, ga, lib=mpmath) for x in grid]
         zero_idx = {n // 2 - 1, n - 1}
         for i in zero_idx:
             vals[i] = mpmath.mpf(0)                  # sin(theta) = 0 exactly there
         roots = [mpmath.mpf(0), pi]
         # guard: right of 0 and left of pi the moment must have the sign of K there,
         # else a root hides between the exact root and the first grid point
-        k0, kpi = K0(al, be, ga), Kpi(al, be, ga)
+        k0, kpi = K0(al, be, ga, lib=mpmath), Kpi(al, be, ga)
         assert mpmath.sign(vals[n // 2]) == mpmath.sign(k0), "grid too coarse near 0"
         assert mpmath.sign(vals[n - 2]) == -mpmath.sign(kpi), "grid too coarse near pi"
         for i in range(n - 1):
             if i in zero_idx or i + 1 in zero_idx:
                 continue
             if vals[i] * vals[i + 1] < 0:
-                r = mpmath.findroot(lambda x: moment_mp(x, al, be, ga),
+                r = mpmath.findroot(lambda x: M(x, al, be, ga, lib=mpmath),
                                     (grid[i], grid[i + 1]), solver="anderson")
                 assert grid[i] <= r <= grid[i + 1]
                 roots.append(r)
@@ -125,9 +105,9 @@ def test_stiffness_and_kind_at_equilibria(q):
             K = stiffness_mp(th, al, be, ga)
             assert e.stiffness == pytest.approx(float(K), rel=1e-8, abs=1e-10), e
             h = mpmath.mpf("1e-4")
-            pen0 = pen_mp(th, al, be, ga)
-            is_min = pen_mp(th + h, al, be, ga) > pen0 and pen_mp(th - h, al, be, ga) > pen0
-            is_max = pen_mp(th + h, al, be, ga) < pen0 and pen_mp(th - h, al, be, ga) < pen0
+            pen0, right, left = (PEN(x, al, be, ga, lib=mpmath) for x in (th, th + h, th - h))
+            is_min = right > pen0 and left > pen0
+            is_max = right < pen0 and left < pen0
         assert is_min or is_max, e              # away from bifurcations: strict extremum
         assert (e.kind == "center") == is_min, e
         assert e.kind in {"center", "saddle"}
@@ -140,8 +120,8 @@ def _quartic_kind(th0, al, be, ga, h="0.05"):
     with mpmath.workdps(DPS):
         th0 = mpmath.mpf(th0) if th0 != "pi" else mpmath.pi
         h = mpmath.mpf(h)
-        up = pen_mp(th0 + h, al, be, ga) - pen_mp(th0, al, be, ga)
-        dn = pen_mp(th0 - h, al, be, ga) - pen_mp(th0, al, be, ga)
+        up = PEN(th0 + h, al, be, ga, lib=mpmath) - PEN(th0, al, be, ga, lib=mpmath)
+        dn = PEN(th0 - h, al, be, ga, lib=mpmath) - PEN(th0, al, be, ga, lib=mpmath)
     assert up * dn > 0, "not an extremum"
     return "center" if up > 0 else "saddle"
 
@@ -162,7 +142,7 @@ def test_degenerate_B1_alpha2_beta1():
     with mpmath.workdps(DPS):
         for x in np.linspace(-3.1, 3.1, 400):
             if x != 0.0:
-                assert moment_mp(mpmath.mpf(x), al, be, ga) / mpmath.sin(x) > 0
+                assert M(mpmath.mpf(x), al, be, ga, lib=mpmath) / mpmath.sin(x) > 0
     thetas = sorted(e.theta for e in eqs)
     assert thetas == pytest.approx([0.0, math.pi], abs=1e-12)
 
@@ -200,15 +180,15 @@ def test_cusp_alpha_equals_beta(beta_, gamma_):
     lo, hi = cusp_limits(p)
     with mpmath.workdps(DPS):
         eps = mpmath.mpf("1e-12")
-        left = moment_mp(-eps, beta_, beta_, gamma_)
-        right = moment_mp(eps, beta_, beta_, gamma_)
+        left = M(-eps, beta_, beta_, gamma_, lib=mpmath)
+        right = M(eps, beta_, beta_, gamma_, lib=mpmath)
     # the oracle's one-sided values: +beta from the left, -beta from the right
     assert float(left) == pytest.approx(beta_, abs=1e-9)
     assert float(right) == pytest.approx(-beta_, abs=1e-9)
     assert lo == pytest.approx(float(left), abs=1e-9)
     assert hi == pytest.approx(float(right), abs=1e-9)
     # moment on either side of the cusp agrees with the oracle
-    assert float(dipteran.moment(1e-6, p)) == pytest.approx(float(moment_mp(mpmath.mpf("1e-6"), beta_, beta_, gamma_)), rel=1e-6)
+    assert float(dipteran.moment(1e-6, p)) == pytest.approx(float(M(mpmath.mpf("1e-6"), beta_, beta_, gamma_, lib=mpmath)), rel=1e-6)
 
 
 def test_cusp_limits_refuses_smooth_case():
