@@ -33,7 +33,7 @@ from scipy.optimize import minimize_scalar
 
 import dipteran
 from dipteran.audit.statics import FIGURE_EVIDENCE
-from dipteran.bifurcation import sets
+from dipteran.bifurcation import regions, sets
 from dipteran.forced import sweep
 from dipteran.free import conservative
 from dipteran.statics import landscape
@@ -609,7 +609,7 @@ def asserted_tolerance(test_file, needle):
     ``rel=tol``): a caption's "to 10^-n (tests/...)" is the test's claim, not the table's (the
     10-digit table cannot resolve it)."""
     line = next(ln for ln in (ROOT / test_file).read_text().splitlines() if needle in ln)
-    return float(re.search(r"(?:<|rel=|abs=)\s*([\d.]+e-?\d+)", line).group(1))
+    return float(re.search(r"(?:<|\w+=)\s*([\d.]+e-?\d+)", line).group(1))
 
 
 # -- Fig. 14 ----------------------------------------------------------------------------------
@@ -863,6 +863,72 @@ CHECKS["ext_forced_response"] = {
 }
 
 
+# -- ext_region_map, ext_melnikov_exact, ext_elliptic_error -----------------------------------
+def region_map_I_bound():
+    """the gammas of the panels that have region-I points, and K(pi; gamma = 0) at those points
+    (K is linear in gamma with dK(pi)/dgamma = -1, so a point can be in I only for gamma below
+    it): all must be below the caption's bound."""
+    t = rows("ext_region_map", exact="region:I")
+    gammas = dict(zip("abcdef", cfg("ext_region_map")["gammas"]))
+    return [gammas[p] for p in t.panel.unique()] + list(K(np.pi, t.x.to_numpy(), t.y.to_numpy(),
+                                                           0.0))
+
+
+def elliptic_form(form, what, point="alpha=1,beta=1.5"):
+    r = R.csv("ext_elliptic_error")
+    return r[r.series == f"{form}:{point}:{what}"].sort_values("x")
+
+
+def elliptic_duffing_limit():
+    """sqrt(K3/(2 theta3^2)) by the oracles, and the table's period ratio of (50) extrapolated
+    linearly to s = 0 from its two smallest s."""
+    c = cfg("ext_elliptic_error")["points"][0]
+    t3 = theta3(c["alpha"], c["beta"])
+    r = elliptic_form("duffing", "period_ratio")
+    (s0, s1), (r0, r1) = r.x.iloc[:2], r.y.iloc[:2]
+    return [np.sqrt(K(t3, c["alpha"], c["beta"], 0.0) / (2 * t3 ** 2)),
+            r0 - s0 * (r1 - r0) / (s1 - s0)]
+
+
+def elliptic_printed_35_off():
+    """the largest factor by which the period of (35) is off, in the in-well band s < 1."""
+    r = elliptic_form("35", "period_ratio")
+    r = r[r.x < 1].y
+    return np.maximum(r, 1 / r).max()
+
+
+def elliptic_quadrature_vs_integration():
+    t = pd.read_csv(RESULTS / "tables" / "elliptic_vs_full.csv")
+    return np.max(np.abs(t.T_full_integration / t.T_full_quadrature - 1))
+
+
+CHECKS.update({
+    "ext_region_map": {
+        "10⁻⁹": (lambda: regions.AMBIGUOUS, "="),
+        "60": (lambda: landscape.DPS, "="),
+        "10⁻³": (lambda: asserted_tolerance("tests/bifurcation/test_regions.py",
+                                            "def away_from_sets"), "="),
+        "1/16": (region_map_I_bound, "<="),
+    },
+    "ext_melnikov_exact": {
+        "10": (lambda: -np.log10(asserted_tolerance("tests/chaos/test_melnikov.py",
+                                                    "math.isclose(a.J, b.J")), "="),
+    },
+    "ext_elliptic_error": {
+        "10⁻¹¹": (elliptic_quadrature_vs_integration, "<="),
+        "10⁻¹²": (lambda: asserted_tolerance("tests/free/test_elliptic.py",
+                                             "abs(d2 - rhs(sys, th))"), "="),
+        "50": (lambda: [float(re.search(r"^DPS = (\d+)", (ROOT / "tests/free/test_elliptic.py")
+                                        .read_text(), re.M).group(1)),
+                        elliptic_printed_35_off()], "="),
+        "0.97": (elliptic_duffing_limit, "="),
+        "1.022": (lambda: np.sqrt(2) * theta3(*(cfg("ext_elliptic_error")["points"][0][k]
+                                                for k in ("alpha", "beta"))), "="),
+        "20": (lambda: elliptic_form("34", "theta_error").y.max(), "="),
+    },
+})
+
+
 #: numbers of the audit's figure notes (FIGURE_EVIDENCE): row -> literal -> (value(), relation)
 NOTE_CHECKS = {
     "15": {"1e-12": (fig06_branch_moment, "<=")},
@@ -877,9 +943,6 @@ NOTE_CHECKS = {
 
 #: not yet checked, literally (may only shrink; see the module docstring)
 BACKLOG = {
-    "ext_elliptic_error": "10⁻¹¹ 10⁻¹² 50 0.97 1.022 20 50".split(),
-    "ext_melnikov_exact": "10".split(),
-    "ext_region_map": "10⁻⁹ 60 10⁻³ 1/16 1/16".split(),
     "fig15": (
         "1.254 3.98 1.519 3.28 1.894 2.64 2.252 2.22 0.169 0.118 0.266 0.216 3/8 4.38 "
         "2.09 4.56 4.47 0.7"
