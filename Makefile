@@ -11,6 +11,8 @@ VENV    := .venv
 BIN     := $(VENV)/bin
 UV_VER  := 0.13.14
 CORES   ?= all
+# extra Snakemake arguments for `make`, e.g. SNAKEFLAGS="--config experimental_dir=PATH"
+SNAKEFLAGS ?=
 PYTEST  := $(BIN)/python -m pytest -n 2 --dist loadfile -ra
 
 .PHONY: all env rebuild test test-fast test-cluster bench lab browser slurm clean-env
@@ -26,7 +28,7 @@ $(VENV)/.synced: requirements.lock pyproject.toml
 	touch $@
 
 rebuild: env
-	$(BIN)/python workflow/scripts/rebuild.py --cores $(CORES)
+	$(BIN)/python workflow/scripts/rebuild.py --cores $(CORES) $(SNAKEFLAGS)
 
 # Debian's packages the tests drive for real: a browser for the report, Slurm for scale-out.
 # Installed where missing and possible (root with apt-get); the tests that need them skip with
