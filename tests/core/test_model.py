@@ -3,8 +3,8 @@
 * Newton: the moment balance about O, computed with plain numpy vectors from the geometry
   of Fig. 1(c), must make the Lagrangian-derived residual `eom_dimensional` vanish.
 * Scaling: theta'' (dimensional, from Newton) / omega_n^2 must equal rhs_omega of system (10).
-* Calculus: moment = dPEN/dtheta (finite difference), stiffness = dM/dtheta against an
-  mpmath moment typed here from the geometry.
+* Calculus: moment = dPEN/dtheta (finite difference), stiffness = dM/dtheta against the
+  moment typed by hand in tests/oracles.py, evaluated in mpmath.
 * Conservation: H is constant along a DOP853 trajectory of the unforced, undamped system.
 """
 import math
