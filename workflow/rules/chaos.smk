@@ -25,7 +25,7 @@ rule chaos_chunk:
     input:
         code=import_closure(scripts=["chaos_chunk.py"]),
     output:
-        kept(f"{RESULTS}/chaos/{{job}}/chunk{{i}}.csv"),
+        temp(f"{RESULTS}/chaos/{{job}}/chunk{{i}}.csv"),   # only the gathered table is kept
     wildcard_constraints:
         job="|".join(_chunks.JOBS),
         i=r"\d+",
