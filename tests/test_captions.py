@@ -29,7 +29,7 @@ import pytest
 import sympy
 import yaml
 from scipy.integrate import solve_ivp
-from scipy.optimize import minimize_scalar
+from scipy.optimize import brentq, fsolve, minimize_scalar
 
 import dipteran
 from dipteran.audit.statics import FIGURE_EVIDENCE
@@ -929,6 +929,108 @@ CHECKS.update({
 })
 
 
+# -- Fig. 15 ----------------------------------------------------------------------------------
+def fig15_G(eps, n, kap=None, B=None):
+    """The one-harmonic amplitude relation ((1 - kappa s^2 + (3/4) eps A^n)^2 + (2 xi s)^2) A^2
+    = B^2, derived (n = 2) or as printed in Eq. (47) (n = 3): an oracle typed here."""
+    c = cfg("fig15")
+    kap, B = kap or c["kappa"], B or c["B"]
+    return lambda A, s, xi: ((1 - kap * s ** 2 + 0.75 * eps * A ** n) ** 2
+                             + (2 * xi * s) ** 2) * A ** 2 - B ** 2
+
+
+def fig15_peak(eps, xi, form, what):
+    """The peak of a slice of (e)-(h): dG/ds = 0 (the bracket is 2 xi^2/kappa) on G = 0, a root
+    in A bracketed around the table's highest point, which must lie on the relation and within
+    1 % below the peak."""
+    c = cfg("fig15")
+    kap, B, n = c["kappa"], c["B"], 2 if form == "derived" else 3
+    panel = "efgh"[c["epsilons"].index(eps)]
+    r = rows("fig15", panel, exact=f"{form if form == 'derived' else 'printed47'}:xi={xi:g}")
+    top = r.loc[r.y.idxmax()]
+    s2 = lambda A: (1 + 0.75 * eps * A ** n - 2 * xi ** 2 / kap) / kap
+    A = brentq(lambda A: (4 * xi ** 4 / kap ** 2 + 4 * xi ** 2 * s2(A)) * A ** 2 - B ** 2,
+               0.9 * top.y, 1.1 * top.y, xtol=1e-14)
+    s = np.sqrt(s2(A))
+    on_relation = abs(fig15_G(eps, n)(top.y, top.x, xi)) < 1e-6
+    if not (on_relation and 0.99 * A <= top.y <= A * (1 + 1e-9)):
+        return np.nan
+    return {"s": s, "A": A}[what]
+
+
+def fig15_cusp(eps, form):
+    """xi_c where the multivalued region ends: G = dG/dA = d2G/dA2 = 0 (analytic derivatives by
+    sympy of the oracle relation), started from the derived closed form; for the derived form
+    the table's multivalued region must end within one xi step below it."""
+    c = cfg("fig15")
+    n = 2 if form == "derived" else 3
+    A, s, xi = sympy.symbols("A s xi")
+    G = fig15_G(eps, n)(A, s, xi)
+    eqs = sympy.lambdify([(A, s, xi)], [G, G.diff(A), G.diff(A, 2)])
+    z = (c["B"] / (0.75 * abs(eps))) ** (2 / 3)
+    s0 = np.sqrt((1 + 1.125 * eps * z) / c["kappa"])
+    A_c, s_c, xi_c = fsolve(eqs, (np.sqrt(z), s0, 0.75 * np.sqrt(3) / 4 * abs(eps) * z / s0),
+                            xtol=1e-13)
+    xi_c = abs(xi_c)
+    if form == "derived":
+        mv = rows("fig15", "abcd"[c["epsilons"].index(eps)], exact="multivalued").y.max()
+        step = (c["xi"]["max"] - c["xi"]["min"]) / (c["xi"]["n"] - 1)
+        if not mv <= xi_c < mv + step:
+            return np.nan
+    return xi_c
+
+
+def fig15_backbone(form, a):
+    """s on the backbone of panel (d) at amplitude a: interpolated in the table (derived), or
+    from the printed form's coefficient fitted to the table, s = 1 + c eps a^2 (the printed
+    backbone leaves the frame before a = 3)."""
+    eps = cfg("fig15")["epsilons"][3]
+    r = rows("fig15", "d", exact=f"backbone:{form}").sort_values("y")
+    if form == "derived":
+        return np.interp(a, r.y, r.x)
+    r = r[r.y > 0]
+    coef = np.polyfit(eps * r.y ** 2, r.x - 1, 1)[0]
+    return 1 + coef * eps * a ** 2
+
+
+def fig15_backbone_coefficient():
+    """d s/d(eps a^2) at a -> 0 on the derived backbone of (d): a fit in a^2 of the table."""
+    eps = cfg("fig15")["epsilons"][3]
+    r = rows("fig15", "d", exact="backbone:derived").sort_values("y")
+    r = r[(r.y > 0) & (r.y < 0.2)]
+    return np.polyfit(r.y ** 2, (r.x - 1) / (eps * r.y ** 2), 2)[-1]
+
+
+def fig15_static_roots():
+    """the positive roots of A(1 + (3/4) eps A^2) = B at eps < 0 (the static response)."""
+    c = cfg("fig15")
+    eps = c["epsilons"][0]
+    r = np.roots([0.75 * eps, 0, 1, -c["B"]])
+    return np.sort(r[np.isreal(r) & (r.real > 0)].real)
+
+
+CHECKS["fig15"] = {
+    "1.254": (lambda: fig15_peak(0.05, 0.1, "derived", "s"), "="),
+    "3.97": (lambda: fig15_peak(0.05, 0.1, "derived", "A"), "="),
+    "1.519": (lambda: fig15_peak(0.05, 0.1, "printed", "s"), "="),
+    "3.28": (lambda: fig15_peak(0.05, 0.1, "printed", "A"), "="),
+    "1.894": (lambda: fig15_peak(0.5, 0.1, "derived", "s"), "="),
+    "2.64": (lambda: fig15_peak(0.5, 0.1, "derived", "A"), "="),
+    "2.252": (lambda: fig15_peak(0.5, 0.1, "printed", "s"), "="),
+    "2.22": (lambda: fig15_peak(0.5, 0.1, "printed", "A"), "="),
+    "0.169": (lambda: fig15_cusp(0.05, "printed"), "="),
+    "0.118": (lambda: fig15_cusp(0.05, "derived"), "="),
+    "0.266": (lambda: fig15_cusp(0.5, "printed"), "="),
+    "0.216": (lambda: fig15_cusp(0.5, "derived"), "="),
+    "0.375": (fig15_backbone_coefficient, "="),
+    "4.38": (lambda: fig15_backbone("printed", 3.0), "="),
+    "2.09": (lambda: fig15_backbone("derived", 3.0), "="),
+    "4.56": (lambda: fig15_static_roots()[1], "="),
+    "4.47": (lambda: 1 / np.sqrt(abs(cfg("fig15")["epsilons"][0])), "="),
+    "0.7": (lambda: rows("fig15", "a", exact="multivalued").x.max(), "="),
+}
+
+
 #: numbers of the audit's figure notes (FIGURE_EVIDENCE): row -> literal -> (value(), relation)
 NOTE_CHECKS = {
     "15": {"1e-12": (fig06_branch_moment, "<=")},
@@ -943,10 +1045,6 @@ NOTE_CHECKS = {
 
 #: not yet checked, literally (may only shrink; see the module docstring)
 BACKLOG = {
-    "fig15": (
-        "1.254 3.98 1.519 3.28 1.894 2.64 2.252 2.22 0.169 0.118 0.266 0.216 3/8 4.38 "
-        "2.09 4.56 4.47 0.7"
-    ).split(),
 }
 
 
