@@ -12,9 +12,13 @@ THREAD_VARIABLES = ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"
 
 def to_log(snakemake):
     threads = max(1, int(snakemake.threads))
+    numba_loaded = "numba" in sys.modules
     for var in THREAD_VARIABLES:
-        os.environ[var] = str(threads)
-    if "numba" in sys.modules:           # imported already (by the script preamble): cap it
+        # numba reads its variable once, at import; changed later, the next compilation refuses
+        # it ("Cannot set NUMBA_NUM_THREADS ... once the threads have been launched")
+        if not (numba_loaded and var == "NUMBA_NUM_THREADS"):
+            os.environ[var] = str(threads)
+    if numba_loaded:                      # imported already (by the script preamble): cap it
         import numba
         numba.set_num_threads(min(threads, numba.config.NUMBA_NUM_THREADS))
     logging.basicConfig(filename=snakemake.log[0], level=logging.INFO, force=True,

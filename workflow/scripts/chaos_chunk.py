@@ -6,12 +6,9 @@ from pathlib import Path
 sys.path.insert(0, str(Path(__file__).parent))
 from _log import to_log  # noqa: E402
 
-import numba  # noqa: E402
-
 from dipteran.chaos import chunks  # noqa: E402
 
 log = to_log(snakemake)  # noqa: F821
-numba.set_num_threads(snakemake.threads)  # noqa: F821
 cpu = time.process_time()
 job, i = snakemake.wildcards.job, int(snakemake.wildcards.i)  # noqa: F821
 table = chunks.compute(job, snakemake.params.cfg, i)  # noqa: F821
