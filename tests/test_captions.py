@@ -17,6 +17,7 @@ The mechanism, for every figure (present and future):
     backlog.
 """
 import inspect
+import json
 import math
 import re
 from functools import lru_cache
@@ -34,6 +35,7 @@ from scipy.optimize import brentq, fsolve, minimize_scalar
 import dipteran
 from dipteran.audit.statics import FIGURE_EVIDENCE
 from dipteran.bifurcation import regions, sets
+from dipteran.experiment import synthetic
 from dipteran.forced import sweep
 from dipteran.free import conservative
 from dipteran.statics import landscape
@@ -1029,6 +1031,113 @@ CHECKS["fig15"] = {
     "4.47": (lambda: 1 / np.sqrt(abs(cfg("fig15")["epsilons"][0])), "="),
     "0.7": (lambda: rows("fig15", "a", exact="multivalued").x.max(), "="),
 }
+
+
+# -- Figs. 1, 22-24: the virtual prototype and its SYNTHETIC bench data -----------------------
+DATA = ROOT / "data" / "experimental"
+
+
+@lru_cache(maxsize=1)
+def bench_meta() -> dict:
+    return json.loads((RESULTS / "experiment" / "meta.json").read_text())
+
+
+def bench_mm(key):
+    return 1e3 * bench_meta()["geometry"][key]
+
+
+@lru_cache(maxsize=None)
+def sidecar(name) -> dict:
+    return yaml.safe_load((DATA / f"{name}.yaml").read_text())
+
+
+def fig01_length(panel, a, b):
+    t = rows("fig01", panel).set_index("series")
+    return float(np.hypot(*(t.loc[a, ["x", "y"]].to_numpy() - t.loc[b, ["x", "y"]].to_numpy())))
+
+
+def fig22_zero_at_center():
+    """the sign change of the nominal moment curve nearest theta = 0 (linear between samples)."""
+    r = rows("fig22", "a", exact="theory:nominal").sort_values("x")
+    x, y = r.x.to_numpy(), r.y.to_numpy()
+    i = np.flatnonzero(np.sign(y[1:]) != np.sign(y[:-1]))
+    roots = x[i] - y[i] * (x[i + 1] - x[i]) / (y[i + 1] - y[i])
+    return roots[np.argmin(np.abs(roots))]
+
+
+def fig23_releases():
+    """the release angles (deg) named in the table's series, positive ascending then negative."""
+    names = {re.search(r"release_([pm])(\d+)deg", s).groups() for s in rows("fig23", "a").series
+             if "release_" in s}
+    ang = sorted((1 if p == "p" else -1) * int(d) for p, d in names)
+    return [a for a in ang if a > 0] + [a for a in ang if a < 0]
+
+
+def fig23_dropped_percent():
+    """missing frames of the filmed releases, percent: gaps in t against 1/frame_rate."""
+    missing = total = 0
+    for f in sorted(DATA.glob("release_*.csv")):
+        t = pd.read_csv(f).t_ms.to_numpy()
+        step = 1e3 / sidecar(f.stem)["instrument"]["frame_rate"]
+        n = np.rint(np.diff(t) / step)
+        missing += int(np.sum(n - 1))
+        total += int(np.sum(n)) + 1
+    return 100 * missing / total
+
+
+def fig24_hz(which):
+    """the sweep's frequency range in Hz, from the table's Omega_0 (units of sqrt(k/m))."""
+    g = bench_meta()["geometry"]
+    x = rows("fig24", "b", prefix="data:").x
+    return (x.min() if which == "min" else x.max()) * np.sqrt(g["k"] / g["m"]) / (2 * np.pi)
+
+
+def fig24_moment_Nmm():
+    """M0 of results/experiment/sweeps.csv (units of 2 k l^2) in N mm."""
+    g = bench_meta()["geometry"]
+    m0 = pd.read_csv(RESULTS / "experiment" / "sweeps.csv").M0.unique()
+    return m0 * 2 * g["k"] * g["l"] ** 2 * 1e3
+
+
+def fig24_sweep_note(pattern):
+    return float(re.search(pattern, sidecar("forced_sweep")["notes"]).group(1))
+
+
+CHECKS.update({
+    "fig01": {
+        "100": (lambda: [fig01_length(p, "O", w) for p in "abc" for w in ("A", "mA")]
+                + [bench_mm("l")], "="),
+        "150": (lambda: [fig01_length(p, "O", "C") for p in "abc"], "="),
+        "1.5": (lambda: fig01_length("a", "O", "C") / bench_mm("l"), "="),
+    },
+    "fig22": {
+        "100": (lambda: [bench_mm(k) for k in ("a", "l", "d")] + [1e3 * synthetic.LEVER], "="),
+        "150": (lambda: bench_mm("b"), "="),
+        "15": (lambda: bench_mm("m"), "="),
+        "40": (lambda: bench_meta()["geometry"]["k"], "="),
+        "24": (lambda: [len(rows("fig22", "a", exact=f"data:{d}")) for d in ("up", "down")], "="),
+        "1": (lambda: bench_meta()["nominal"]["alpha"], "="),
+        "1.5": (lambda: bench_meta()["nominal"]["beta"], "="),
+        "0": (fig22_zero_at_center, "="),
+    },
+    "fig23": {
+        "60": (lambda: fig23_releases()[0], "="),
+        "100": (lambda: fig23_releases()[1], "="),
+        "150": (lambda: fig23_releases()[2], "="),
+        "−120": (lambda: fig23_releases()[3:], "="),
+        "240": (lambda: [sidecar(f.stem)["instrument"]["frame_rate"]
+                         for f in DATA.glob("release_*.csv")], "="),
+        "1": (lambda: [fig23_dropped_percent(), bench_meta()["nominal"]["alpha"]], "="),
+        "1.5": (lambda: bench_meta()["nominal"]["beta"], "="),
+    },
+    "fig24": {
+        "15": (fig24_moment_Nmm, "="),
+        "5": (lambda: fig24_hz("min"), "="),
+        "9": (lambda: fig24_hz("max"), "="),
+        "60": (lambda: fig24_sweep_note(r"(\d+) forcing periods per step"), "="),
+        "2": (lambda: 100 * fig24_sweep_note(r"tol ([\d.]+)"), "="),
+    },
+})
 
 
 #: numbers of the audit's figure notes (FIGURE_EVIDENCE): row -> literal -> (value(), relation)
