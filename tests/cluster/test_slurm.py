@@ -17,9 +17,21 @@ import pytest
 ROOT = Path(__file__).resolve().parents[2]
 SNAKEMAKE = Path(sys.executable).with_name("snakemake")
 SLURM = ROOT / "workflow" / "cluster" / "local_slurm.sh"
-#: the reduced sweep: targets and the config that shrinks them
-TARGETS = ["fig02", "fig04"]
-CONFIG = []
+#: the reduced sweep: the two chunked grids of Section 5.3 (rules/chaos.smk), shrunk so that
+#: each still has several chunk jobs, gathered deterministically
+TARGETS = ["results/chaos/ext_lyapunov_map.csv", "results/chaos/ext_basins.csv"]
+REDUCED = """
+figures:
+  ext_lyapunov_map:
+    grids:
+      default: {Omega: {min: 0.6, max: 1.4, n: 5}, M0: {min: 0.05, max: 0.4, n: 4},
+                initial: 1, transient: 20, periods: 40}
+    chunk: 6
+  ext_basins:
+    grids:
+      default: {n: 24, periods: 8}
+    chunk: 150
+"""
 
 pytestmark = pytest.mark.cluster
 
@@ -37,8 +49,9 @@ def _tracked_copy(dest: Path) -> Path:
 
 def _snakemake(cwd: Path, env: dict, *args) -> subprocess.CompletedProcess:
     env = {**os.environ, **env, "PYTHONPATH": str(cwd / "workflow")}
-    return subprocess.run([str(SNAKEMAKE), *args, *TARGETS, *CONFIG], cwd=cwd, env=env,
-                          capture_output=True, text=True, timeout=1800)
+    (cwd / "reduced.yaml").write_text(REDUCED)
+    return subprocess.run([str(SNAKEMAKE), *TARGETS, *args, "--configfile", "reduced.yaml"],
+                          cwd=cwd, env=env, capture_output=True, text=True, timeout=1800)
 
 
 @pytest.fixture(scope="module")
@@ -69,7 +82,9 @@ def test_a_reduced_sweep_through_slurm_is_byte_identical_to_a_local_run(cluster,
     run = _snakemake(remote, cluster, "--profile", "profiles/slurm", "--slurm-no-account",
                      "--jobs", "4")
     assert run.returncode == 0, run.stderr[-3000:]
-    assert "slurm" in (run.stdout + run.stderr).lower()     # it really went through the executor
+    log = run.stdout + run.stderr
+    submitted = log.count("has been submitted with SLURM jobid")
+    assert submitted >= 8, log[-3000:]          # every chunk and gather went through Slurm
     names = _outputs(local)
     assert names and names == _outputs(remote)
     match, mismatch, errors = filecmp.cmpfiles(local / "results", remote / "results", names,
