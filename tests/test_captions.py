@@ -399,8 +399,10 @@ def fig16_height_ratio():
 
 
 def fig18_K1():
-    """K1 from the pendulum's separatrix level H4 = 2 K1 (table) at kappa = 1."""
-    return level(rows("fig18", "b", prefix="separatrix").series.iloc[0]) / 2
+    """K1 from the shape of the pendulum's separatrix in the table: kappa omega^2/2 - K1 cos
+    theta is constant on it, so omega^2 is linear in cos theta with slope 2 K1/kappa."""
+    r = rows("fig18", "b", prefix="separatrix").dropna(subset=["y"])
+    return cfg("fig18")["kappa"] * np.polyfit(np.cos(r.x), r.y ** 2, 1)[0] / 2
 
 
 def fig18_too_tall():
@@ -415,12 +417,13 @@ def fig18_K_pi():
 
 
 def fig20_K():
-    """K of (60) from the table's separatrix: its level and its omega at theta = 0 give
-    H5(0) = kappa omega0^2/2 + K pi^4/4 (any additive convention of the level cancels only if
-    the level is H5 itself, as the series name states)."""
-    r = rows("fig20", "b", prefix="separatrix")
-    w0 = r.y.abs().max()
-    return 4 * (level(r.series.iloc[0]) - cfg("fig20")["kappa"] * w0 ** 2 / 2) / np.pi ** 4
+    """K of (60) from the shape of the table's separatrix: on it kappa omega^2/2 +
+    K (theta^2 - pi^2)^2/4 is constant, so omega^2 is linear in (theta^2 - pi^2)^2 with slope
+    -K/(2 kappa) (a least-squares fit; free of the level's additive convention)."""
+    r = rows("fig20", "b", prefix="separatrix").dropna(subset=["y"])
+    u = (r.x.to_numpy() ** 2 - np.pi ** 2) ** 2
+    slope = np.polyfit(u, r.y.to_numpy() ** 2, 1)[0]
+    return -2 * cfg("fig20")["kappa"] * slope
 
 
 def fig20_residual_coefficients():
