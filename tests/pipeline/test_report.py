@@ -69,3 +69,13 @@ def test_formulas_render_as_mathml_or_fall_back_to_code():
     assert "<mi>I</mi>" in out            # I is a symbol here, not the imaginary unit
     assert mathml("this is (not a formula") == "<code>this is (not a formula</code>"
     assert mathml("") == ""
+
+
+def test_a_figure_that_illustrates_a_wrong_equation_differs():
+    f = fig("fig06", 6, "**Fig. 6 — equilibria.** Drawn from Eq. (17).\n\nReproduced.\n")
+    g = fig("fig02", 2, "**Fig. 2 — potential.** Eq. (12).\n\nReproduced.\n")
+    built = {6: f, 2: g}
+    assert figure_status(6, {}, built, AUDIT)[0] == "reproduced with differences"   # 17.theta3
+    assert figure_status(2, {}, built, AUDIT)[0] == "reproduced"                    # 12 agrees
+    mid = fig("fig22", 22, "**Fig. 22 — m.** Data. Differs. The paper prints nine readings.")
+    assert figure_status(22, {}, {22: mid})[0] == "reproduced with differences"

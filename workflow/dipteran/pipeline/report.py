@@ -33,8 +33,8 @@ INTRO = ("A reproducible, self-verifying replication of Y. Han and Z. Zhang, <i>
          "of the paper is checked against that derivation.")
 #: figure status, decided from what exists (see `figure_status`)
 STATUSES = ("reproduced", "reproduced with differences", "not reproducible", "pending")
-#: the caption paragraph that says how a figure departs from the paper
-DIFFERS = re.compile(r"^\s*Differs\b", re.M)
+#: the caption sentence that says how a figure departs from the paper
+DIFFERS = re.compile(r"(^|[.!?]\s+)Differs\b", re.M)
 #: the non-agreeing verdicts the erratum lists, most consequential first
 ERRATA = ("disagrees", "agrees_up_to")
 _FUNCS = {"sin", "cos", "tan", "sqrt", "exp", "log", "tanh", "cosh", "sinh", "sech", "csch",
@@ -78,13 +78,19 @@ def _figures(figures: dict[str, str], caption_dir: Path) -> list[Figure]:
     return out
 
 
-def figure_status(number: int, paper: dict, built: dict[int, Figure]) -> tuple[str, str]:
-    """(status, remark) of paper figure `number`: built and its caption names differences or
-    not; not built and photographs only; or pending."""
+def figure_status(number: int, paper: dict, built: dict[int, Figure],
+                  audit: pd.DataFrame | None = None) -> tuple[str, str]:
+    """(status, remark) of paper figure `number`: built, and with differences where its caption
+    names them or an audit row it illustrates does not agree; not built and photographs only;
+    or pending."""
     photos = paper.get("photographs", [])
     remark = f"panels ({', '.join(photos)}) are photographs" if photos else ""
     if number in built:
-        status = STATUSES[1] if built[number].differs else STATUSES[0]
+        fig = built[number]
+        rows = [] if audit is None else illustrated_rows(audit, fig)
+        wrong = audit is not None and audit.loc[audit["equation"].isin(rows), "verdict"].isin(
+            ERRATA).any()
+        status = STATUSES[1] if fig.differs or wrong else STATUSES[0]
         return status, remark
     return (STATUSES[2], remark) if photos == ["all"] else (STATUSES[3], remark)
 
@@ -216,10 +222,10 @@ def _counts(audit: pd.DataFrame) -> dict[str, int]:
     return {v: int(c.get(v, 0)) for v in VERDICTS}
 
 
-def _status_rows(paper: dict, figs: list[Figure]):
+def _status_rows(paper: dict, figs: list[Figure], audit: pd.DataFrame):
     built = {f.number: f for f in figs if f.number is not None}
     for number in sorted(paper):
-        status, remark = figure_status(number, paper[number], built)
+        status, remark = figure_status(number, paper[number], built, audit)
         link = built[number].name if number in built else None
         yield number, paper[number], status, remark, link
 
@@ -306,7 +312,7 @@ def build(figures: dict[str, str], caption_dir: Path, audit_csv: Path, derivatio
         body += ["<h2 id='status'>The paper's figures</h2><table><thead><tr><th>Fig.</th>"
                  "<th>paper section</th><th>title</th><th>status</th><th>remark</th></tr>"
                  "</thead><tbody>"]
-        for number, info, status, remark, link in _status_rows(paper, figs):
+        for number, info, status, remark, link in _status_rows(paper, figs, audit):
             cell = f"<a href='#{link}'>{number}</a>" if link else str(number)
             body.append(f"<tr><td>{cell}</td><td>{info['section']}</td>"
                         f"<td>{html.escape(info['title'])}</td><td class='status-"
@@ -416,7 +422,7 @@ def _markdown(figs, audit, counts, paper, err, provenance, experiment=()) -> str
         md += ["## The paper's figures", "", "| Fig. | section | title | status | remark |",
                "|---|---|---|---|---|"]
         md += [f"| {n} | {i['section']} | {i['title']} | {s} | {r} |"
-               for n, i, s, r, _ in _status_rows(paper, figs)]
+               for n, i, s, r, _ in _status_rows(paper, figs, audit)]
         md.append("")
     if provenance:
         md += ["## Provenance", "", f"- source tree sha256 `{provenance['source']}`",
