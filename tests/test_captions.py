@@ -4,13 +4,16 @@ figure's table (results/data/NAME.csv) or the audit.
 
 The mechanism, for every figure (present and future):
   * a number that is a value of the figure's config block (figures.NAME, any depth) is
-    explained by the config;
+    explained by the config (an integer literal only by an equal value);
   * equation, figure, section and panel references, and text inside ``code`` are not numbers;
   * every other number must have an entry in CHECKS[NAME][literal] (FIGURE_EVIDENCE: in
     NOTE_CHECKS[row][literal]): (function of the results, relation).  relation "=" means the
     computed value, rounded as the literal is written, is the literal; "<=" means the computed
-    value does not exceed it (a stated bound).  The function reads the committed results
-    through `Results` (csv(name), audit()) and may use the hand-typed oracles of tests/oracles.py.
+    value does not exceed it (a stated bound).  The function may return several values (every
+    place the literal stands for); each must satisfy the relation.  It reads the results
+    through `Results` (csv(name), audit()) and may use the hand-typed oracles of tests/oracles.py;
+    a residual evaluated at stored numbers is taken beyond what their 10-digit rounding allows
+    (oracles.rounding_bound), and a "to 10^-n (tests/...)" is read from the cited test.
   * BACKLOG[NAME] lists the numbers not yet checked, literally: the test fails when a caption
     gains a number that is neither explained nor in the backlog, and when a backlog entry is no
     longer in the caption (so the backlog only shrinks).  A new figure starts with an empty
