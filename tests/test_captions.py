@@ -85,10 +85,16 @@ def half_unit(literal: str) -> float:
     return 0.5 * 10.0 ** (-decimals) * 10.0 ** int(exp)
 
 
+#: a decimal written against a symbol (0.75εa², 0.0375A²) is a number too; an integer there
+#: (2π, 2ξ, 1T) is a formula's coefficient
+GLUED_DECIMAL = re.compile(r"(?<![\w.⁰¹²³⁴⁵⁶⁷⁸⁹⁻·/])[−-]?\d+\.\d+(?=[^\W\d_])(?!e-?\d)")
+
+
 def numbers(text: str) -> list[str]:
     for pattern in NOT_NUMBERS:
         text = re.sub(pattern, " ", text)
-    return [m.group() for m in NUMBER.finditer(text)]
+    found = [*NUMBER.finditer(text), *GLUED_DECIMAL.finditer(text)]
+    return [m.group() for m in sorted(found, key=lambda m: m.start())]
 
 
 def _flat(x):
@@ -1026,9 +1032,15 @@ def fig15_backbone(form, a):
     r = rows("fig15", "d", exact=f"backbone:{form}").sort_values("y")
     if form == "derived":
         return np.interp(a, r.y, r.x)
+    return 1 + fig15_printed_backbone_coefficient() * eps * a ** 2
+
+
+def fig15_printed_backbone_coefficient():
+    """c of the printed backbone s = 1 + c eps a^2, fitted to the table's panel (d)."""
+    eps = cfg("fig15")["epsilons"][3]
+    r = rows("fig15", "d", exact="backbone:printed")
     r = r[r.y > 0]
-    coef = np.polyfit(eps * r.y ** 2, r.x - 1, 1)[0]
-    return 1 + coef * eps * a ** 2
+    return np.polyfit(eps * r.y ** 2, r.x - 1, 1)[0]
 
 
 def fig15_backbone_coefficient():
@@ -1065,6 +1077,8 @@ CHECKS["fig15"] = {
     "2.09": (lambda: fig15_backbone("derived", 3.0), "="),
     "4.56": (lambda: fig15_static_roots()[1], "="),
     "4.47": (lambda: 1 / np.sqrt(abs(cfg("fig15")["epsilons"][0])), "="),
+    "0.75": (fig15_printed_backbone_coefficient, "="),
+    "0.0375": (lambda: -0.75 * cfg("fig15")["epsilons"][0], "="),
     "0.7": (lambda: rows("fig15", "a", exact="multivalued").x.max(), "="),
 }
 
@@ -1294,8 +1308,10 @@ def test_every_number_of_an_audit_figure_note_is_configured_or_checked(row):
 
 
 def test_the_number_scan_reads_every_written_form():
-    text = "at most 1.2·10⁻¹⁵. \\|K\\| ≤ 10⁻¹²; 3.4·10⁻¹³, 1e-12, 0.125. Eq. (17) and 1/16, −1.79"
-    assert numbers(text) == ["1.2·10⁻¹⁵", "10⁻¹²", "3.4·10⁻¹³", "1e-12", "0.125", "1/16", "−1.79"]
+    text = ("at most 1.2·10⁻¹⁵. \\|K\\| ≤ 10⁻¹²; 3.4·10⁻¹³, 1e-12, 0.125. Eq. (17) and 1/16, −1.79,"
+            " 0.75εa² but not 2π")
+    assert numbers(text) == ["1.2·10⁻¹⁵", "10⁻¹²", "3.4·10⁻¹³", "1e-12", "0.125", "1/16", "−1.79",
+                             "0.75"]
     assert value_of("3.4·10⁻¹³") == pytest.approx(3.4e-13) and value_of("1/16") == 0.0625
     assert half_unit("0.271") == pytest.approx(5e-4)
 
