@@ -7,6 +7,9 @@
 # `make lab`       : JupyterLab on notebooks/ with this environment (jupytext sources open as
 #                    notebooks); LAB_ARGS="--no-browser --port=8888" passes options through.
 PY      ?= python3
+# Python's bytecode cache on, whatever the machine sets: otherwise every process (each
+# Snakemake job, each test worker) recompiles every import
+unexport PYTHONDONTWRITEBYTECODE
 VENV    := .venv
 BIN     := $(VENV)/bin
 UV_VER  := 0.13.14

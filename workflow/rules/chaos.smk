@@ -2,22 +2,7 @@
 # Each job is named after the figure that draws it; its config block figures.JOB sets the
 # fidelity, the grids and `chunk` (grid points per job); the gathered table is the figure's
 # `inputs: {grid: results/chaos/JOB.csv}`, so the generic figure rule pulls it in.
-from dipteran.chaos import chunks as _chunks
-
-#: CPU minutes per grid point at default fidelity for the `runtime` resource: measured 3.5e-4
-#: (map) and 6e-6 (basins) on one core, with a margin of 3; publication grids cost ~20x more
-_MINUTES_PER_POINT = {"ext_lyapunov_map": 1e-3, "ext_basins": 2e-5}
-
-
-def _chunk_files(wildcards):
-    n = _chunks.count(wildcards.job, config["figures"][wildcards.job])
-    return [f"{RESULTS}/chaos/{wildcards.job}/chunk{i}.csv" for i in range(n)]
-
-
-def _runtime(wildcards):
-    cfg = config["figures"][wildcards.job]
-    scale = 1 if cfg["fidelity"] == "default" else 20
-    return max(1, int(round(_MINUTES_PER_POINT[wildcards.job] * cfg["chunk"] * scale)) + 1)
+# Their input and runtime functions live in common.smk (a rules file holds rules only).
 
 
 rule chaos_chunk:

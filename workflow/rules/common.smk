@@ -79,3 +79,22 @@ def figure_outputs(names):
         out += [f"{RESULTS}/figures/{name}.png", f"{RESULTS}/figures/{name}.svg",
                 f"{RESULTS}/data/{name}.csv"]
     return out
+
+
+# -- the chunked sweeps of chaos.smk: each chunk's inputs and runtime -----------------------
+from dipteran.chaos import chunks as _chunks
+
+#: CPU minutes per grid point at default fidelity for the `runtime` resource: measured 3.5e-4
+#: (map) and 6e-6 (basins) on one core, with a margin of 3; publication grids cost ~20x more
+_MINUTES_PER_POINT = {"ext_lyapunov_map": 1e-3, "ext_basins": 2e-5}
+
+
+def _chunk_files(wildcards):
+    n = _chunks.count(wildcards.job, config["figures"][wildcards.job])
+    return [f"{RESULTS}/chaos/{wildcards.job}/chunk{i}.csv" for i in range(n)]
+
+
+def _runtime(wildcards):
+    cfg = config["figures"][wildcards.job]
+    scale = 1 if cfg["fidelity"] == "default" else 20
+    return max(1, int(round(_MINUTES_PER_POINT[wildcards.job] * cfg["chunk"] * scale)) + 1)

@@ -23,7 +23,12 @@ rule experiment_process:
     output:
         **EXPERIMENT_PROCESSED,
     params:
-        folder=EXPERIMENTAL_DIR,
+        # the folder the validated bench files are in (inferred from them, not hard-coded)
+        folder=lambda wildcards, input: os.path.dirname(input.data[0]),
+    threads: rule_resources("experiment_process")["threads"]
+    resources:
+        mem_mb=rule_resources("experiment_process")["mem_mb"],
+        runtime=rule_resources("experiment_process")["runtime"],
     log:
         f"{RESULTS}/logs/experiment_process.log",
     script:
@@ -42,6 +47,10 @@ rule experiment_fit:
         residuals=f"{RESULTS}/tables/experiment_residuals.csv",
     params:
         cfg=config["experiment"],
+    threads: rule_resources("experiment_fit")["threads"]
+    resources:
+        mem_mb=rule_resources("experiment_fit")["mem_mb"],
+        runtime=rule_resources("experiment_fit")["runtime"],
     log:
         f"{RESULTS}/logs/experiment_fit.log",
     script:
@@ -58,6 +67,10 @@ rule synthetic_data:
         directory(f"{RESULTS}/synthetic"),
     params:
         cfg=config["experiment"]["synthetic"],
+    threads: rule_resources("synthetic_data")["threads"]
+    resources:
+        mem_mb=rule_resources("synthetic_data")["mem_mb"],
+        runtime=rule_resources("synthetic_data")["runtime"],
     log:
         f"{RESULTS}/logs/synthetic_data.log",
     script:

@@ -11,7 +11,7 @@ invalidated by the modification stamp of the file that defines a function only, 
 files it calls.  With the RHS in another file, a regenerated RHS would silently run through
 stale compiled integrators.  Keeping every jitted function in one file keeps numba's own
 invalidation correct.  The region is committed (readable, no sympy at import) and
-`tests/test_kernels.py` checks that it is what this module generates now.
+`tests/integrate/test_kernels.py` checks that it is what this module generates now.
 
 Time enters system (10) only through the forcing M0 sin(Omega0 T + phi) (asserted below), so the
 RHS takes the forcing value F as an argument and the integrators evaluate it once per distinct

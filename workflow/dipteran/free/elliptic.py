@@ -28,7 +28,7 @@ and the pendulum (E = kappa omega^2/2 + K_1 (1 - cos phi), phi = theta - theta_c
                        one revolution in 2K(m)/nu;
   separatrix:          phi = 2 arctan(sinh(lambda T + u0)).
 u0 puts (theta(0), omega(0)) at the initial condition.  Each is checked against its ODE at
-high precision in tests/test_elliptic.py.  Evaluation is by mpmath (mpmath.ellipfun,
+high precision in tests/free/test_elliptic.py.  Evaluation is by mpmath (mpmath.ellipfun,
 ellipk, ellipf), accurate as m -> 1, where scipy.special.ellipj is not.
 """
 from __future__ import annotations
