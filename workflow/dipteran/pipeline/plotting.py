@@ -1,6 +1,8 @@
 """Shared figure style, panel letters, tidy data tables and deterministic saving."""
 from __future__ import annotations
 
+import io
+import re
 from contextlib import contextmanager
 from pathlib import Path
 
@@ -50,8 +52,23 @@ def save_figure(fig, png: Path, svg: Path):
             f"figure {Path(png).stem}: {len(problems)} layout problem(s):\n"
             + "\n".join(f"  {p}" for p in problems))
     atomic_write(png, lambda f: fig.savefig(f, format="png", metadata={"Software": None}))
-    atomic_write(svg, lambda f: fig.savefig(f, format="svg", metadata={"Date": None, "Creator": None}))
+    atomic_write(svg, lambda f: _write_svg(fig, f))
     plt.close(fig)
+
+
+#: matplotlib names an SVG clip path by a hash of its rectangle's full-precision floats, so a
+#: last-bit change of an axes' position (invisible in every pixel and coordinate) renames it
+_CLIP_ID = re.compile(r'(?<=id=")p[0-9a-f]{10}(?=")|(?<=url\(#)p[0-9a-f]{10}(?=\))')
+
+
+def _write_svg(fig, path):
+    """SVG without timestamps, its clip paths numbered in order of first use (stable bytes)."""
+    buf = io.StringIO()
+    fig.savefig(buf, format="svg", metadata={"Date": None, "Creator": None})
+    names: dict[str, str] = {}
+    text = _CLIP_ID.sub(lambda m: names.setdefault(m.group(0), f"clip{len(names) + 1}"),
+                        buf.getvalue())
+    Path(path).write_text(text)
 
 
 def tidy(panel: str, series: str, x, y, z=None) -> pd.DataFrame:
