@@ -29,7 +29,7 @@ figures:
     chunk: 6
   ext_basins:
     grids:
-      default: {n: 24, periods: 8}
+      default: {n: 24, periods: 10}
     chunk: 150
 """
 
