@@ -26,7 +26,7 @@ def _free_port() -> int:
 
 
 def _get(port: int, path: str):
-    req = urllib.request.Request(f"http://127.0.0.1:{port}{path}",
+    req = urllib.request.Request(f"http://127.0.0.1:{port}/{path}",
                                  headers={"Authorization": f"token {TOKEN}"})
     with urllib.request.urlopen(req, timeout=10) as r:
         return json.load(r)
@@ -42,7 +42,7 @@ def lab():
     try:
         for _ in range(120):
             try:
-                _get(port, "/api/status")
+                _get(port, "api/status")
                 break
             except OSError:
                 if proc.poll() is not None:
@@ -57,19 +57,19 @@ def lab():
 
 
 def test_lab_serves_the_section_notebooks(lab):
-    names = {c["name"] for c in _get(lab, "/api/contents/")["content"]}
+    names = {c["name"] for c in _get(lab, "api/contents/")["content"]}
     assert {p.name for p in (ROOT / "notebooks").glob("*.py")} <= names
 
 
 def test_a_jupytext_source_opens_as_a_notebook(lab):
-    nb = _get(lab, "/api/contents/statics.py?type=notebook&content=1")
+    nb = _get(lab, "api/contents/statics.py?type=notebook&content=1")
     assert nb["type"] == "notebook"
     cells = nb["content"]["cells"]
     assert len(cells) > 5 and {c["cell_type"] for c in cells} == {"markdown", "code"}
 
 
 def test_the_kernel_is_the_projects_environment(lab):
-    specs = _get(lab, "/api/kernelspecs")["kernelspecs"]
+    specs = _get(lab, "api/kernelspecs")["kernelspecs"]
     python3 = Path(specs["python3"]["spec"]["argv"][0])    # the notebooks' kernelspec name
     assert python3 == ROOT / ".venv" / "bin" / "python", python3
 
