@@ -118,13 +118,18 @@ print(f"at xi = {xi}: M0_crit(Omega0 = 1) = {xi * D.melnikov_threshold(p, 1.0):.
 # ## The committed figures' tables (if the pipeline has run)
 
 # %%
-for name in ("fig17", "fig19", "fig21", "ext_melnikov_exact"):
-    csv = RESULTS / "data" / f"{name}.csv" if RESULTS else None
-    if csv is None or not csv.is_file():
-        print(f"{name}: no committed table (run snakemake {name}); skipping")
-        continue
-    t = pd.read_csv(csv)
-    print(name, "panels", sorted(t.panel.unique()), "rows", len(t))
+def show_tables(names):
+    """Panels and row counts of the committed figure tables (skipped where not built)."""
+    for name in names:
+        csv = RESULTS / "data" / f"{name}.csv" if RESULTS else None
+        if csv is None or not csv.is_file():
+            print(f"{name}: no committed table (run snakemake {name}); skipping")
+            continue
+        t = pd.read_csv(csv)
+        print(name, "panels", sorted(t.panel.unique()), "rows", len(t))
+
+
+show_tables(("fig17", "fig19", "fig21", "ext_melnikov_exact"))
 
 # %% [markdown]
 # ## Is Melnikov right here? The first tangency of the saddle orbit's manifolds
@@ -161,10 +166,4 @@ plt.ylabel(r"$\omega$")
 plt.title(r"stroboscopic section, $\Omega_0 = 1.2$, $M_0 = 0.4$, $\xi = 0.1$")
 
 # %%
-for name in ("ext_tangency", "ext_lyapunov_map", "ext_basins", "ext_poincare"):
-    csv = RESULTS / "data" / f"{name}.csv" if RESULTS else None
-    if csv is None or not csv.is_file():
-        print(f"{name}: no committed table (run snakemake {name}); skipping")
-        continue
-    t = pd.read_csv(csv)
-    print(name, "panels", sorted(t.panel.unique()), "rows", len(t))
+show_tables(("ext_tangency", "ext_lyapunov_map", "ext_basins", "ext_poincare"))

@@ -13,6 +13,7 @@ import sys
 from pathlib import Path
 
 import pytest
+from conftest import clone_env, tracked_copy
 
 ROOT = Path(__file__).resolve().parents[2]
 SNAKEMAKE = Path(sys.executable).with_name("snakemake")
@@ -36,19 +37,8 @@ figures:
 pytestmark = pytest.mark.cluster
 
 
-def _tracked_copy(dest: Path) -> Path:
-    files = subprocess.run(["git", "ls-files", "-co", "--exclude-standard"], cwd=ROOT,
-                           check=True, capture_output=True, text=True).stdout.split()
-    for rel in files:
-        if rel.startswith("results/") or not (ROOT / rel).is_file():
-            continue
-        (dest / rel).parent.mkdir(parents=True, exist_ok=True)
-        shutil.copy2(ROOT / rel, dest / rel)
-    return dest
-
-
 def _snakemake(cwd: Path, env: dict, *args) -> subprocess.CompletedProcess:
-    env = {**os.environ, **env, "PYTHONPATH": str(cwd / "workflow")}
+    env = {**clone_env(cwd), **env}
     (cwd / "reduced.yaml").write_text(REDUCED)
     return subprocess.run([str(SNAKEMAKE), *TARGETS, *args, "--configfile", "reduced.yaml"],
                           cwd=cwd, env=env, capture_output=True, text=True, timeout=1800)
@@ -75,10 +65,10 @@ def _outputs(repo: Path) -> list[str]:
 
 
 def test_a_reduced_sweep_through_slurm_is_byte_identical_to_a_local_run(cluster, tmp_path):
-    local = _tracked_copy(tmp_path / "local")
+    local = tracked_copy(tmp_path / "local")
     run = _snakemake(local, {}, "--cores", "2")
     assert run.returncode == 0, run.stderr[-3000:]
-    remote = _tracked_copy(tmp_path / "slurm")
+    remote = tracked_copy(tmp_path / "slurm")
     run = _snakemake(remote, cluster, "--profile", "profiles/slurm", "--slurm-no-account",
                      "--jobs", "4")
     assert run.returncode == 0, run.stderr[-3000:]
