@@ -10,7 +10,7 @@ include: "workflow/rules/derive.smk"
 include: "workflow/rules/figures.smk"
 include: "workflow/rules/free.smk"
 include: "workflow/rules/experiment.smk"
-include: "workflow/rules/chaos.smk"
+include: "workflow/rules/sweeps.smk"
 include: "workflow/rules/report.smk"
 include: "workflow/rules/manifest.smk"
 

@@ -97,6 +97,8 @@ figures:
     gammas: [-0.2, 0.0, 0.03, 0.05, 0.25, 1.0]
     alpha: {min: 0.01, max: 3.0, n: 241}
     beta: {min: 0.01, max: 3.0, n: 241}
+    chunk: 482         # (gamma, beta) rows per chunk job (rules/sweeps.smk)
+    inputs: {grid: results/bifurcation/ext_region_map.csv}
   ext_forced_response:  # forced response of the full model (10): 1-HB, H-HB, shooting, sweeps
     cases:             # one row each; Omega: the sweep and continuation range of Omega0
       - {name: prototype, alpha: 1.0, beta: 1.5, gamma: 0.0, kappa: 1.0, xi: 0.02, M0: 0.015,
@@ -112,6 +114,8 @@ figures:
     hb_tol: 1.0e-6     # H: the smallest with max |r(tau)| < hb_tol * M0 at the largest orbit
     H_max: 40
     ds_max: 0.01       # largest pseudo-arclength step (shooting and HB)
+    chunk: 1           # cases per chunk job (rules/sweeps.smk): a case is the unit of work
+    inputs: {responses: results/forced/ext_forced_response.json}
   fig05:               # Hamiltonian H, Eq. (14), surfaces and phase portraits; caption of Fig. 5
     beta: 1.0
     gamma: 0.0

@@ -34,7 +34,7 @@ def pytest_configure(config):
 def pytest_collection_modifyitems(config, items):
     figures = ROOT / "tests" / "figures"
     for item in items:
-        if figures in Path(item.path).parents:
+        if figures in Path(item.path).parents or "rebuild" in getattr(item, "fixturenames", ()):
             item.add_marker(pytest.mark.rebuild)
 
 

@@ -1,7 +1,7 @@
 # schema of figures.ext_forced_response (merged into config/schema.yaml)
 type: object
 additionalProperties: false
-required: [cases, sweep, hb_tol, H_max, ds_max]
+required: [chunk, inputs, cases, sweep, hb_tol, H_max, ds_max]
 properties:
   cases:
     type: array
@@ -40,3 +40,10 @@ properties:
   hb_tol: {type: number, exclusiveMinimum: 0, maximum: 0.1}
   H_max: {type: integer, minimum: 1, maximum: 200}
   ds_max: {type: number, exclusiveMinimum: 0, maximum: 1}
+  chunk: {type: integer, minimum: 1, maximum: 1000000}
+  inputs:
+    type: object
+    additionalProperties: false
+    required: [responses]
+    properties:
+      responses: {const: results/forced/ext_forced_response.json}

@@ -1,60 +1,14 @@
-"""Chunked grid jobs (the Lyapunov map, the basins): the gathered table has the same bytes for
-three chunk sizes and any completion order; the basin labels against the wells; the
-fractalisation measures against grids whose answer is known (a straight boundary, noise); and
-the ext_basins / ext_lyapunov_map tables against their captions."""
-import random
-
+"""The basin labels against the wells; the fractalisation measures against grids whose answer
+is known (a straight boundary, noise); and the ext_basins / ext_lyapunov_map tables against
+their captions.  Their chunking: tests/pipeline/test_chunks.py."""
 import numpy as np
 import pytest
 
 import dipteran as D
-from dipteran.chaos import basins, chunks
+from dipteran.chaos import basins
 from oracles import build
 
 MODEL = {"alpha": 1.0, "beta": 1.5, "gamma": 0.0, "kappa": 1.0, "xi": 0.1}
-TINY = {
-    "ext_lyapunov_map": {
-        "model": MODEL, "fidelity": "default", "steps_per_period": 32, "segments": 4,
-        "seed": 7, "chunk": 1,
-        "grids": {"default": {"Omega": {"min": 0.8, "max": 1.2, "n": 3},
-                              "M0": {"min": 0.05, "max": 0.4, "n": 3},
-                              "initial": 2, "transient": 5, "periods": 20}}},
-    "ext_basins": {
-        "model": {**MODEL, "Omega": 1.0}, "fidelity": "default", "steps_per_period": 32,
-        "chunk": 1, "cases": [{"name": "below", "M0": 0.08}, {"name": "above", "M0": 0.125}],
-        "window": {"theta": [-2.0, 2.0], "omega": [-1.2, 1.2]},
-        "grids": {"default": {"n": 6, "periods": 8}}},
-}
-
-
-def _run(job, chunk, tmp_path, shuffle=False):
-    cfg = {**TINY[job], "chunk": chunk}
-    paths = []
-    for i in range(chunks.count(job, cfg)):
-        paths.append(tmp_path / f"{job}-{chunk}-{i}.csv")
-        chunks.write_chunk(chunks.compute(job, cfg, i), paths[-1])
-    if shuffle:
-        random.Random(chunk).shuffle(paths)
-    out = tmp_path / f"{job}-{chunk}.csv"
-    chunks.gather(paths, out, chunks.size(job, cfg))
-    return out.read_bytes()
-
-
-@pytest.mark.parametrize("job", chunks.JOBS)
-def test_gather_gives_the_same_bytes_for_three_chunk_sizes_and_any_order(job, tmp_path):
-    n = chunks.size(job, TINY[job])
-    sizes = (1, 4, n)
-    outputs = [_run(job, c, tmp_path, shuffle=(c == 4)) for c in sizes]
-    assert outputs[0] == outputs[1] == outputs[2]
-    assert outputs[0].count(b"\n") == n + 1
-
-
-def test_gather_refuses_missing_chunks(tmp_path):
-    cfg = {**TINY["ext_basins"], "chunk": 20}
-    p = tmp_path / "c0.csv"
-    chunks.write_chunk(chunks.compute("ext_basins", cfg, 0), p)
-    with pytest.raises(ValueError, match="expected 0..71"):
-        chunks.gather([p], tmp_path / "out.csv", chunks.size("ext_basins", cfg))
 
 
 def test_starts_at_the_well_bottoms_belong_to_their_wells():

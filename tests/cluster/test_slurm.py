@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import filecmp
 import os
+import re
 import shutil
 import subprocess
 import sys
@@ -18,9 +19,10 @@ from conftest import clone_env, tracked_copy
 ROOT = Path(__file__).resolve().parents[2]
 SNAKEMAKE = Path(sys.executable).with_name("snakemake")
 SLURM = ROOT / "workflow" / "cluster" / "local_slurm.sh"
-#: the reduced sweep: the two chunked grids of Section 5.3 (rules/chaos.smk), shrunk so that
-#: each still has several chunk jobs, gathered deterministically
-TARGETS = ["results/chaos/ext_lyapunov_map.csv", "results/chaos/ext_basins.csv"]
+#: the reduced sweep: every chunked sweep (rules/sweeps.smk), the grids shrunk so that each
+#: still has several chunk jobs, gathered deterministically
+TARGETS = ["results/chaos/ext_lyapunov_map.csv", "results/chaos/ext_basins.csv",
+           "results/bifurcation/ext_region_map.csv", "results/forced/ext_forced_response.json"]
 REDUCED = """
 figures:
   ext_lyapunov_map:
@@ -32,6 +34,10 @@ figures:
     grids:
       default: {n: 24, periods: 10}
     chunk: 150
+  ext_region_map:
+    alpha: {min: 0.01, max: 3.0, n: 61}
+    beta: {min: 0.01, max: 3.0, n: 31}
+    chunk: 93
 """
 
 pytestmark = pytest.mark.cluster
@@ -74,7 +80,8 @@ def test_a_reduced_sweep_through_slurm_is_byte_identical_to_a_local_run(cluster,
     assert run.returncode == 0, run.stderr[-3000:]
     log = run.stdout + run.stderr
     submitted = log.count("has been submitted with SLURM jobid")
-    assert submitted >= 8, log[-3000:]          # every chunk and gather went through Slurm
+    planned = int(re.search(r"^total\s+(\d+)", log, re.M).group(1))     # Snakemake's job stats
+    assert submitted == planned >= 20, log[-3000:]   # every chunk and gather went through Slurm
     names = _outputs(local)
     assert names and names == _outputs(remote)
     match, mismatch, errors = filecmp.cmpfiles(local / "results", remote / "results", names,

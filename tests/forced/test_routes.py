@@ -2,8 +2,6 @@
 sweep jumps at continuation folds within one step, the escape identified by the multipliers
 and the sweep's states, H-HB on the shooting orbits, 1-HB of the Duffing fit to the order
 that theory predicts."""
-from pathlib import Path
-
 import numpy as np
 import pytest
 
@@ -14,15 +12,17 @@ from dipteran.forced import shooting as forced
 from dipteran.forced import sweep
 from dipteran.figures import ext_forced_response
 
-ROOT = Path(__file__).resolve().parents[2]
 
 
 @pytest.fixture(scope="module")
-def results():
-    cfg = config.load(ROOT / "config" / "config.yaml", ROOT / "config" / "schema.yaml")
+def results(rebuild):
+    """The configured cases as the session's rebuild computed them (the gathered chunked
+    sweep results/forced/ext_forced_response.json, read back as ForcedResponse records)."""
+    cfg = config.load(rebuild / "config" / "config.yaml", rebuild / "config" / "schema.yaml")
     block = cfg["figures"]["ext_forced_response"]
+    block = {**block, "inputs": {k: rebuild / v for k, v in block["inputs"].items()}}
     return block, dict(zip((c["name"] for c in block["cases"]),
-                           ext_forced_response.compute(block)))
+                           ext_forced_response.load(block)))
 
 
 @pytest.mark.slow

@@ -81,20 +81,28 @@ def figure_outputs(names):
     return out
 
 
-# -- the chunked sweeps of chaos.smk: each chunk's inputs and runtime -----------------------
-from dipteran.chaos import chunks as _chunks
+# -- the chunked sweeps of sweeps.smk: each chunk's config, inputs and resources -----------
+from dipteran.pipeline import chunks as _chunks
 
-#: CPU minutes per grid point at default fidelity for the `runtime` resource: measured 3.5e-4
-#: (map) and 6e-6 (basins) on one core, with a margin of 3; publication grids cost ~20x more
-_MINUTES_PER_POINT = {"ext_lyapunov_map": 1e-3, "ext_basins": 2e-5}
+
+def _chunk_config(wildcards):
+    """The figure block of the job; refuses a folder or extension that is not the job's."""
+    job = _chunks.job(wildcards.job)
+    if (wildcards.folder, wildcards.ext) != (job.folder, job.ext):
+        raise WorkflowError(f"{wildcards.job} is gathered to {job.gathered}, not "
+                            f"{RESULTS}/{wildcards.folder}/{wildcards.job}.{wildcards.ext}")
+    return config["figures"][wildcards.job]
 
 
 def _chunk_files(wildcards):
-    n = _chunks.count(wildcards.job, config["figures"][wildcards.job])
-    return [f"{RESULTS}/chaos/{wildcards.job}/chunk{i}.csv" for i in range(n)]
+    n = _chunks.count(wildcards.job, _chunk_config(wildcards))
+    return [f"{RESULTS}/{wildcards.folder}/{wildcards.job}/chunk{i}.{wildcards.ext}"
+            for i in range(n)]
 
 
-def _runtime(wildcards):
-    cfg = config["figures"][wildcards.job]
-    scale = 1 if cfg["fidelity"] == "default" else 20
-    return max(1, int(round(_MINUTES_PER_POINT[wildcards.job] * cfg["chunk"] * scale)) + 1)
+def _chunk_runtime(wildcards):
+    return _chunks.runtime(wildcards.job, _chunk_config(wildcards))
+
+
+def _chunk_mem_mb(wildcards):
+    return _chunks.job(wildcards.job).mem_mb

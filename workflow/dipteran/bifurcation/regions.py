@@ -27,6 +27,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+import pandas as pd
 
 from dipteran.core.numeric import evaluate_grid
 from dipteran.core.params import Params
@@ -114,3 +115,44 @@ def region_map(alpha, beta, gamma: float) -> np.ndarray:
         centers |= {"theta3", "theta4"} if pair[i] and k3[i] > 0 else set()
         out[i] = _label(frozenset(centers), frozenset(), 4 if pair[i] else 2, A[i], B[i])
     return out
+
+
+# -- the region map as a chunked sweep (pipeline.chunks): item k = i_gamma * n_beta + i_beta,
+#    one table row holding the labels along alpha
+GRID_COLUMNS = ["index", "gamma", "beta", "labels"]
+
+
+def grid_axes(cfg: dict):
+    """The gammas and the alpha, beta axes of a region-map block {gammas, alpha, beta}."""
+    return (list(cfg["gammas"]),
+            *(np.linspace(cfg[k]["min"], cfg[k]["max"], cfg[k]["n"]) for k in ("alpha", "beta")))
+
+
+def grid_rows(cfg: dict, lo: int, hi: int) -> pd.DataFrame:
+    """Rows lo..hi-1 of the map (row k = i_gamma * n_beta + i_beta), each the labels along
+    alpha as runs "LABEL:COUNT ..." (`region_map` of that one row)."""
+    gammas, a, b = grid_axes(cfg)
+    rows = []
+    for k in range(lo, hi):
+        g, beta = gammas[k // len(b)], b[k % len(b)]
+        lab = region_map(a, beta, g)
+        starts = np.flatnonzero(np.r_[True, lab[1:] != lab[:-1]])
+        counts = np.diff(np.r_[starts, len(lab)])
+        rows.append((k, g, beta, " ".join(f"{lab[s]}:{c}" for s, c in zip(starts, counts))))
+    return pd.DataFrame(rows, columns=GRID_COLUMNS)
+
+
+def grid_labels(table: pd.DataFrame, cfg: dict) -> list[np.ndarray]:
+    """The (n_beta, n_alpha) label array of each gamma from the gathered rows."""
+    gammas, a, b = grid_axes(cfg)
+    if len(table) != len(gammas) * len(b):
+        raise ValueError(f"region map table: {len(table)} rows, expected "
+                         f"{len(gammas)} gammas x {len(b)} betas = {len(gammas) * len(b)}")
+    out = []
+    for runs in table.sort_values("index")["labels"]:
+        row = [lab for run in runs.split() for lab, c in [run.split(":")] for _ in range(int(c))]
+        if len(row) != len(a):
+            raise ValueError(f"region map table: a row holds {len(row)} labels, expected "
+                             f"{len(a)} (alpha.n)")
+        out.append(row)
+    return list(np.array(out, dtype="<U3").reshape(len(gammas), len(b), len(a)))

@@ -39,10 +39,6 @@ def axes(grid: dict, window: dict):
     return tuple(out)
 
 
-def size(grid: dict, cases: int) -> int:
-    return cases * grid["n"] ** 2
-
-
 def labels(p: Params, y0s: np.ndarray, periods: int, steps_per_period: int) -> np.ndarray:
     """The attractor label (0 left, 1 right, 2 cross) of each start y0s (N, 2) at p."""
     if periods <= TAIL:

@@ -1,23 +1,17 @@
-"""The heavy grids of Section 5.3 as chunk jobs: the Lyapunov map and the basins.
+"""The heavy grids of Section 5.3 as chunked sweeps (pipeline.chunks): the Lyapunov map and
+the basins.
 
-A job is named after the figure that draws it (its config block figures.NAME holds the
-model point, `fidelity`, the grid of each fidelity and the chunk size).  Chunk i computes the
-grid points [i * chunk, (i + 1) * chunk); every point's result depends only on the block and
-its index, so `gather` (sorted by index, one float format) writes the same bytes whatever the
-chunk size or the order in which chunks finished.
+A job is named after the figure that draws it; its config block figures.NAME holds the model
+point, `fidelity` and the grid of each fidelity.  Every grid point's result depends only on the
+block and its index (lyapunov_map, basins), never on the chunk it is computed in.  Light to
+import (the workflow reads the grid sizes when it builds the DAG): the integrators are
+imported by `compute`.
 """
 from __future__ import annotations
 
-from pathlib import Path
-
-import pandas as pd
-
-from dipteran.chaos import basins, lyapunov_map
 from dipteran.core.params import Params
-from dipteran.pipeline.io import atomic_write
 
 JOBS = ("ext_lyapunov_map", "ext_basins")
-FLOAT_FORMAT = "%.10g"
 
 
 def _job(name: str) -> str:
@@ -40,41 +34,23 @@ def model(cfg: dict) -> Params:
 
 
 def size(name: str, cfg: dict) -> int:
-    """Number of grid points of the job."""
+    """Number of grid points of the job: Omega0 x M0 points (Omega-major) of the map, or
+    cases x n x n starts of the basins."""
+    g = grid(cfg)
     if _job(name) == "ext_lyapunov_map":
-        return lyapunov_map.size(grid(cfg))
-    return basins.size(grid(cfg), len(cfg["cases"]))
+        return g["Omega"]["n"] * g["M0"]["n"]
+    return len(cfg["cases"]) * g["n"] ** 2
 
 
-def count(name: str, cfg: dict) -> int:
-    """Number of chunks of cfg['chunk'] points."""
-    return -(-size(name, cfg) // cfg["chunk"])
+def lyapunov_rows(cfg: dict, lo: int, hi: int):
+    """The rows (DataFrame, column `index`) of Lyapunov-map points lo..hi-1."""
+    from dipteran.chaos import lyapunov_map
+    return lyapunov_map.compute(model(cfg), grid(cfg), lo, hi, cfg["steps_per_period"],
+                                cfg["segments"], cfg["seed"])
 
 
-def compute(name: str, cfg: dict, i: int) -> pd.DataFrame:
-    """The rows of chunk i."""
-    n = count(name, cfg)
-    if not 0 <= i < n:
-        raise ValueError(f"chunk = {i}: must be in 0..{n - 1} for job {name}")
-    lo, hi = i * cfg["chunk"], min((i + 1) * cfg["chunk"], size(name, cfg))
-    if name == "ext_lyapunov_map":
-        return lyapunov_map.compute(model(cfg), grid(cfg), lo, hi, cfg["steps_per_period"],
-                                    cfg["segments"], cfg["seed"])
+def basin_rows(cfg: dict, lo: int, hi: int):
+    """The rows (DataFrame, column `index`) of basin starts lo..hi-1."""
+    from dipteran.chaos import basins
     return basins.compute(model(cfg), cfg["cases"], grid(cfg), cfg["window"], lo, hi,
                           cfg["steps_per_period"])
-
-
-def write_chunk(table: pd.DataFrame, path):
-    """A chunk's rows, lossless (the gather fixes the final format)."""
-    atomic_write(Path(path), lambda f: table.to_csv(f, index=False, float_format="%.17g"))
-
-
-def gather(paths, out, expected: int):
-    """Concatenate chunk files sorted by grid index into `out` (deterministic bytes)."""
-    table = pd.concat([pd.read_csv(p) for p in paths], ignore_index=True)
-    table = table.sort_values("index", kind="stable").reset_index(drop=True)
-    if len(table) != expected or not (table["index"].to_numpy() == range(expected)).all():
-        raise ValueError(f"gather: the chunks hold {len(table)} rows with indices "
-                         f"{table['index'].min()}..{table['index'].max()}; expected 0..{expected - 1}")
-    atomic_write(Path(out), lambda f: table.to_csv(f, index=False, float_format=FLOAT_FORMAT))
-    return table

@@ -23,10 +23,6 @@ def axes(grid: dict):
                  for k in ("Omega", "M0"))
 
 
-def size(grid: dict) -> int:
-    return grid["Omega"]["n"] * grid["M0"]["n"]
-
-
 def starts(k: int, initial: int, seed: int) -> np.ndarray:
     """The `initial` start states of grid point k (reproducible, independent of chunking)."""
     rng = np.random.default_rng([seed, k])

@@ -1,26 +1,24 @@
 """ext_forced_response: the forced response of the full model (10) in one well by four routes
 (1-HB of the Duffing fit, H-HB, shooting continuation with Floquet stability, up/down sweeps),
-each sweep jump explained by the continuation (dipteran.forced.routes).  The theory curves
-of Fig. 24."""
+each sweep jump explained by the continuation (dipteran.forced.routes; one ForcedResponse per
+case, from the gathered chunked sweep `routes.case_responses`, input `responses`).  The theory
+curves of Fig. 24."""
 from __future__ import annotations
+
+from pathlib import Path
 
 import matplotlib.pyplot as plt
 import numpy as np
 
 from dipteran.pipeline import plotting
 from dipteran.figures.layout import branches
-from dipteran.forced.routes import forced_response
+from dipteran.forced.routes import case_params
 from dipteran.integrate.simulate import simulate
-from dipteran.core.params import Params
+from dipteran.pipeline import records
 
 SECTION = "Section 5.2: forced response"
 COLORS = {1: "C0", 2: "C2"}
 SWEEP = {"up": dict(marker="^", color="C3"), "down": dict(marker="v", color="C4")}
-
-
-def _params(case) -> Params:
-    return Params(case["alpha"], case["beta"], case["gamma"], case["kappa"], xi=case["xi"],
-                  M0=case["M0"], Omega=case["Omega"]["min"])
 
 
 def _amplitude_panel(ax, r, case, frames, letter, zoom=None):
@@ -151,19 +149,22 @@ def _frames(r, case, letter):
     return out
 
 
-def compute(cfg: dict):
-    """The ForcedResponse of every configured case (in order)."""
-    sw = cfg["sweep"]
-    return [forced_response(_params(c), c["well"], (c["Omega"]["min"], c["Omega"]["max"]),
-                            step=sw["step"], sweep_tol=sw["tol"], max_periods=c["max_periods"],
-                            jump_threshold=sw["jump_threshold"], hb_tol=cfg["hb_tol"],
-                            H_max=cfg["H_max"], ds_max=cfg["ds_max"])
-            for c in cfg["cases"]]
+def load(cfg: dict):
+    """The ForcedResponse of every configured case (in order), from the gathered sweep;
+    refuses a file whose cases are not the configured ones."""
+    path = cfg["inputs"]["responses"]
+    items = records.loads(Path(path).read_text())["items"]
+    got = [(r.p.replace(Omega=1.0), r.well) for r in items]
+    want = [(case_params(c).replace(Omega=1.0), c["well"]) for c in cfg["cases"]]
+    if got != want:
+        raise ValueError(f"inputs.responses = {path}: its cases {got} are not the configured "
+                         f"cases {want}")
+    return items
 
 
 def run(cfg: dict, out: dict):
     cases = cfg["cases"]
-    results = compute(cfg)
+    results = load(cfg)
     frames = []
     letters = iter("abcdefghijkl")
     decay_drawn = False                   # the HB convergence of all cases: one panel

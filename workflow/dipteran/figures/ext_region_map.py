@@ -1,11 +1,13 @@
 """Extension: the regions I-IV of `dipteran.bifurcation.regions` over the alpha-beta plane for several
-gamma, with the bifurcation sets B1, B2 (Eq. 24, derived) that bound them."""
+gamma (the gathered chunked sweep `regions.grid_rows`, input `grid`), with the bifurcation sets
+B1, B2 (Eq. 24, derived) that bound them."""
 import matplotlib.pyplot as plt
 import numpy as np
+import pandas as pd
 
 from dipteran.pipeline import plotting
 from dipteran.bifurcation.sets import bifurcation_sets
-from dipteran.bifurcation.regions import region_map
+from dipteran.bifurcation.regions import grid_labels
 from dipteran.figures.layout import parts
 
 SECTION = "Section 4: bifurcation"
@@ -16,6 +18,7 @@ def run(cfg: dict, out: dict):
     a, b = parts.grid(cfg, "alpha"), parts.grid(cfg, "beta")
     A, B = np.meshgrid(a, b)
     gammas = cfg["gammas"]
+    maps = grid_labels(pd.read_csv(cfg["inputs"]["grid"], keep_default_na=False), cfg)
     ncol = min(3, len(gammas))
     nrow = -(-len(gammas) // ncol)
     frames = []
@@ -25,7 +28,7 @@ def run(cfg: dict, out: dict):
         handles = {}                    # one legend for all panels, below them
         for k, (ax, gamma) in enumerate(zip(axes.flat, gammas)):
             letter = chr(ord("a") + k)
-            labels = region_map(A, B, gamma)
+            labels = maps[k]
             parts.region_image(ax, A, B, labels)
             parts.label_regions(ax, A, B, labels)
             frames += parts.region_runs(letter, A, B, labels)

@@ -196,3 +196,22 @@ def shooting_coefficients(p: Params, y0, H: int) -> np.ndarray:
     return harmonic_balance.coefficients(
         lambda tau: simulate(p, y0, 2 * np.pi / p.Omega, t_eval=tau / p.Omega,
                                     rtol=forced.RTOL, atol=forced.ATOL).theta, H)
+
+
+# -- the forced-response cases as a chunked sweep (pipeline.chunks): one case per item ------
+# A case is the unit: its up sweep hands its last state to the down sweep, and the shooting
+# continuation starts from the sweeps' states, so one case cannot be split without changing it.
+def case_params(case: dict) -> Params:
+    """The model point of a case block {alpha, beta, gamma, kappa, xi, M0, Omega: {min}}."""
+    return Params(case["alpha"], case["beta"], case["gamma"], case["kappa"], xi=case["xi"],
+                  M0=case["M0"], Omega=case["Omega"]["min"])
+
+
+def case_responses(cfg: dict, lo: int, hi: int) -> list[ForcedResponse]:
+    """The ForcedResponse of cases lo..hi-1 of a block {cases, sweep, hb_tol, H_max, ds_max}."""
+    sw = cfg["sweep"]
+    return [forced_response(case_params(c), c["well"], (c["Omega"]["min"], c["Omega"]["max"]),
+                            step=sw["step"], sweep_tol=sw["tol"], max_periods=c["max_periods"],
+                            jump_threshold=sw["jump_threshold"], hb_tol=cfg["hb_tol"],
+                            H_max=cfg["H_max"], ds_max=cfg["ds_max"])
+            for c in cfg["cases"][lo:hi]]
