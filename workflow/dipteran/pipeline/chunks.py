@@ -68,17 +68,18 @@ def _chaos(name: str, rows: str, minutes: float) -> Job:
 
 #: every chunked sweep.  Items: grid points of the Lyapunov map and starts of the basins
 #: (chaos.chunks), (gamma, beta) rows of the region map (bifurcation.regions.grid_rows),
-#: cases of the forced response (forced.routes.case_responses).  Minutes per item measured on
-#: one core in the default rebuild: 3.5e-4 (map point), 6e-6 (basin start), 2e-3 (region row
-#: of 241 alphas), 0.05 (forced case)
+#: cases of the forced response (forced.routes.case_responses).  CPU minutes per item measured
+#: on one core in the default rebuild (results/logs/*/JOB/chunk*.log): 3.5e-4 (map point),
+#: 6e-6 (basin start), 4.5e-5 (region row of 241 alphas; 4e-5 for 1201), 0.06-0.09 (forced
+#: case); declared with a margin of 3
 JOBS = {j.name: j for j in (
     _chaos("ext_lyapunov_map", "lyapunov_rows", 1e-3),
     _chaos("ext_basins", "basin_rows", 2e-5),
     Job("ext_region_map", "bifurcation", "table",
         lambda cfg: len(cfg["gammas"]) * cfg["beta"]["n"],
-        "dipteran.bifurcation.regions:grid_rows", 6e-3),
+        "dipteran.bifurcation.regions:grid_rows", 1.5e-4),
     Job("ext_forced_response", "forced", "records", lambda cfg: len(cfg["cases"]),
-        "dipteran.forced.routes:case_responses", 0.15, mem_mb=800),
+        "dipteran.forced.routes:case_responses", 0.3, mem_mb=800),
 )}
 
 
