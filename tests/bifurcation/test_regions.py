@@ -13,6 +13,7 @@ import pytest
 import dipteran as D
 from dipteran import figures
 from dipteran.bifurcation.regions import LABELS, _label, region_map
+from dipteran.pipeline import chunks
 from oracles import CSV_REL, K0, Kpi, M
 
 ENDS = np.geomspace(1e-8, 0.05, 300)
@@ -79,7 +80,13 @@ def expand_runs(rows, alpha):
 def test_ext_region_map_figure_matches_brute_force_counting(tmp_path):
     n = 121
     cfg = {"gammas": GAMMAS, "alpha": {"min": 0.01, "max": 3.0, "n": n},
-           "beta": {"min": 0.01, "max": 3.0, "n": n}}
+           "beta": {"min": 0.01, "max": 3.0, "n": n}, "chunk": 200,
+           "inputs": {"grid": tmp_path / "grid.csv"}}
+    parts = [tmp_path / f"chunk{i}.csv" for i in range(chunks.count("ext_region_map", cfg))]
+    for i, path in enumerate(parts):                  # the sweep as the workflow runs it
+        chunks.write_chunk("ext_region_map", cfg, i, chunks.compute("ext_region_map", cfg, i),
+                           path)
+    chunks.gather("ext_region_map", cfg, parts, cfg["inputs"]["grid"])
     out = {k: tmp_path / f"ext_region_map.{k}" for k in ("png", "svg", "csv")}
     figures.run("ext_region_map", cfg, out)
     assert out["png"].stat().st_size > 0 and out["svg"].stat().st_size > 0
