@@ -1,7 +1,8 @@
 """Fig. 17: chaos threshold of the double-well Duffing approximation (50), Eqs. (53)-(54).
 
 The layout shared by Figs. 17, 19 and 21 (`draw_thresholds`): (a) the critical surface
-M0 = xi_0 R(Omega_0) over Omega_0-xi_0; (b) M0 against Omega_0 for a few xi_0; (c) M0 against
+M0 = xi_0 R(Omega_0) over Omega_0-xi_0, up to the top of the M0 axis
+(`layout.threshold_surface.strip`: xi_0 <= M0_max/R, an exact edge); (b) M0 against Omega_0 for a few xi_0; (c) M0 against
 xi_0 for a few Omega_0; (d) xi_0 = M0/R against Omega_0 for a few M0.  Corrected closed form
 solid, as printed dashed, and the exact first-order threshold of the full model (10) on the
 separatrix the approximation stands for (xi_0 read as the model's xi) dotted."""
@@ -15,6 +16,7 @@ from dipteran.chaos import approximations as A
 from dipteran.chaos import melnikov as M
 from dipteran.chaos.melnikov_exact import melnikov
 from dipteran.core.params import Params
+from dipteran.figures.layout.threshold_surface import strip
 from dipteran.pipeline import plotting
 
 SECTION = "Section 5.3: chaos (Melnikov thresholds)"
@@ -83,16 +85,15 @@ def draw_thresholds(key: str, cfg: dict, out: dict):
     with plotting.style():
         fig = plt.figure(figsize=(10.5, 10.5))
         ax = fig.add_subplot(2, 2, 1, projection="3d")
-        W, X = np.meshgrid(Om, xis)
         for s, cmap in (("corrected", "viridis"), ("printed", None)):     # on the Omega grid
-            Z = np.clip(X * R[s][None, :], 0, top)        # flat at the top of the M0 axis
+            W, X, Z = strip(Om, R[s], xis[0], xis[-1], len(xis), top)
             if cmap:
-                ax.plot_surface(W, X, Z, cmap=cmap, linewidth=0, antialiased=False,
-                                rasterized=True, alpha=0.9)
+                ax.plot_surface(W, X, Z, cmap=cmap, vmin=0, vmax=top, linewidth=0,
+                                antialiased=False, rasterized=True, alpha=0.9)
             else:
                 ax.plot_wireframe(W, X, Z, color="k", linewidth=0.4, linestyle="--",
                                   rstride=max(1, len(xis) // 8), cstride=max(1, len(Om) // 12))
-            frames.append(plotting.tidy("a", s, W, X, X * R[s][None, :]))
+            frames.append(plotting.tidy("a", s, W, X, Z))
         ax.set_xlabel(r"$\Omega_0$")
         ax.set_ylabel(r"$\xi_0$")
         ax.set_zlabel(r"$M_0$")
@@ -107,11 +108,12 @@ def draw_thresholds(key: str, cfg: dict, out: dict):
             ax = fig.add_subplot(2, 2, i + 2)
             for j, v in enumerate(family):
                 for s in R:
-                    x = grid[s] if letter != "c" else xis
+                    x = grid[s]
                     if letter == "b":
                         y = v * R[s]
-                    elif letter == "c":
-                        y = x * R_at[s][j]
+                    elif letter == "c":       # the line M0 = xi_0 R up to the axis' top
+                        _, x, y = (a[:, 0] for a in strip([v], R_at[s][j:j + 1], xis[0],
+                                                          xis[-1], len(xis), top))
                     else:
                         with np.errstate(divide="ignore"):
                             y = v / R[s]
