@@ -13,15 +13,25 @@ import pytest
 from scipy.integrate import solve_ivp
 from scipy.optimize import brentq
 
-from oracles import PEN, Dsq, K, M, build, rows, theta3
+from oracles import CSV_REL, PEN, Dsq, K, M, build, rounding_bound, rows, theta3
 
 FIGS = ["fig17", "fig19", "fig21", "ext_melnikov_exact"]
 
 
+#: where the DOP853 oracle stops short of the saddle: |theta - theta_s| = SADDLE_GAP
+SADDLE_GAP = 1e-6
+
+
 def melnikov_ratio(cfg_or_point, W, orbit, kappa=None):
-    """R = J_c/|F| by DOP853 along the separatrix, from its symmetric point (T = 0) until
-    |theta - theta_s| = 1e-6 (closer, the integration error drives it off the stable manifold;
-    the rest of the orbit adds ~1e-6 relative)."""
+    """R = J_c/|F| by DOP853 along the separatrix (`melnikov_integrals`)."""
+    J, F_half = melnikov_integrals(cfg_or_point, W, orbit, kappa)
+    return J / abs(F_half)
+
+
+def melnikov_integrals(cfg_or_point, W, orbit, kappa=None):
+    """(J_c, F/2) by DOP853 along the separatrix, from its symmetric point (T = 0) until
+    |theta - theta_s| = SADDLE_GAP (closer, the integration error drives it off the stable
+    manifold; the rest of the orbit adds at most SADDLE_GAP to F/2 = int |omega| trig dT)."""
     al, be, ga = cfg_or_point["alpha"], cfg_or_point["beta"], cfg_or_point["gamma"]
     ka = kappa if kappa is not None else cfg_or_point["kappa"]
     if orbit == "homoclinic":
@@ -38,10 +48,10 @@ def melnikov_ratio(cfg_or_point, W, orbit, kappa=None):
         c = 2 * (al * be * math.sin(th)) ** 2 / Dsq(th, al, be)
         return [om, -M(th, al, be, ga) / ka, c * om**2, abs(om) * trig(W * T)]
 
-    near = lambda T, y: abs(y[0] - saddle) - 1e-6
+    near = lambda T, y: abs(y[0] - saddle) - SADDLE_GAP
     near.terminal = True
     sol = solve_ivp(rhs, (0, 400), y0, method="DOP853", rtol=1e-12, atol=1e-14, events=near)
-    return sol.y[2, -1] / abs(sol.y[3, -1])
+    return sol.y[2, -1], sol.y[3, -1]
 
 
 def _near(r, x0):
@@ -143,3 +153,102 @@ def test_caption_parameters_are_the_config_block(built, name):
     assert m, f"{name}.rst names no parameter point"
     got = [float(v) for v in m.group(1).split(",")]
     assert got == [cfg["alpha"], cfg["beta"], cfg["gamma"], cfg["kappa"]]
+
+
+def _columns(t, panel, series):
+    """The stored vertices of one surface or line family, grouped by Omega_0 (x of panel a)."""
+    return rows(t, panel, series).groupby("x", sort=True)
+
+
+@pytest.mark.parametrize("name", FIGS[:3])
+def test_surface_stays_under_the_axis_top_with_its_edge_on_it_hand_derived_oracle(built, name):
+    # panel (a): every vertex is xi_0 R(Omega_0) with R the hand-typed threshold; none above
+    # M0_max; each Omega_0 column runs evenly from xi_min up to min(xi_max, M0_max/R), so its
+    # last vertex is on M0 = M0_max or on xi_0 = xi_max (a clipped rectangle fails both ways)
+    cfg, t = built[name]
+    top, lo, hi, n = cfg["M0_max"], cfg["xi"]["min"], cfg["xi"]["max"], cfg["xi"]["n"]
+    for series, oracle in (("corrected", _corrected), ("printed", _printed)):
+        a = rows(t, "a", series)
+        assert len(a) == n * cfg["Omega"]["n"] and np.isfinite(a[["x", "y", "z"]]).all().all()
+        assert (a.z <= top * (1 + CSV_REL)).all() and (a.z >= 0).all()
+        x, y, z = (a[k].to_numpy() for k in ("x", "y", "z"))
+        R = lambda W: oracle(name, cfg, W)
+        tol = rounding_bound(lambda W, xi: xi * R(W), x, y, stored=[0, 1]) + np.abs(z) * CSV_REL
+        assert np.all(np.abs(z - y * R(x)) <= tol)
+        for W, col in _columns(t, "a", series):
+            xi = col.y.to_numpy()
+            edge = min(hi, top / float(R(np.array(W))))
+            assert math.isclose(xi[0], lo, abs_tol=1e-12)
+            assert math.isclose(xi[-1], edge, rel_tol=1e-8), (series, W)
+            assert np.allclose(np.diff(xi), (edge - lo) / (n - 1), rtol=1e-6, atol=1e-12)
+            on_top = math.isclose(col.z.iloc[-1], top, rel_tol=1e-9)
+            assert on_top or math.isclose(xi[-1], hi, rel_tol=1e-9), (series, W)
+
+
+@pytest.mark.parametrize("name,orbit", [("fig17", "homoclinic"), ("fig19", "heteroclinic"),
+                                        ("fig21", "heteroclinic")])
+def test_panel_c_lines_end_at_the_axis_top_dop853_oracle(built, name, orbit):
+    # panel (c): M0 = xi_0 R up to min(xi_max, M0_max/R); the exact slope against the DOP853
+    # integration of the separatrix (independent of dipteran.chaos.melnikov_exact)
+    cfg, t = built[name]
+    top, hi = cfg["M0_max"], cfg["xi"]["max"]
+    for W in cfg["Omega_curves"]:
+        for series in ("corrected", "printed", "exact"):
+            c = rows(t, "c", f"{series}:{W:g}")
+            assert (c.y <= top * (1 + CSV_REL)).all()
+            end_x, end_y = float(c.x.iloc[-1]), float(c.y.iloc[-1])
+            assert math.isclose(end_y, top, rel_tol=1e-9) or math.isclose(end_x, hi, rel_tol=1e-9)
+        J, F_half = melnikov_integrals(cfg, W, orbit)
+        # the oracle's F/2 is short by at most SADDLE_GAP: amplified near a zero of F
+        assert math.isclose(end_y / end_x, J / abs(F_half),
+                            rel_tol=1e-6 + 2 * SADDLE_GAP / abs(F_half)), W
+
+
+# -- layout.threshold_surface: the strip under the top of the M0 axis -------------------------
+def test_xi_top_limits_by_hand():
+    from dipteran.figures.layout.threshold_surface import xi_top
+    got = xi_top([0.0, 1.0, 8.0, np.inf, -1.0, np.nan], xi_max=0.5, M0_max=2.0)
+    assert np.array_equal(got, [0.5, 0.5, 0.25, 0.0, np.nan, np.nan], equal_nan=True)
+
+
+def test_strip_across_the_exact_pole_is_xi_R_under_the_top_dop853_oracle():
+    # the full model's homoclinic threshold at Fig. 17's point has a pole where F changes
+    # sign near Omega_0 = 2.07: columns there shrink to xi_0 = 0, each vertex M0 = xi R with
+    # R from the DOP853 integration, none above the top, the last on M0 = M0_max
+    from dipteran.chaos.melnikov_exact import melnikov
+    from dipteran.core.params import Params
+    from dipteran.figures.layout.threshold_surface import strip
+    pt = dict(alpha=1.0, beta=1.5, gamma=0.0, kappa=1.0)
+    p = Params(**pt)
+    pole = brentq(lambda W: float(melnikov(p, W).F[0]), 1.9, 2.3, xtol=1e-14)
+    Om = np.array([1.0, 1.9, 2.0, pole, 2.1, 2.3])
+    R = melnikov(p, Om).ratio
+    R[3] = np.inf                              # the limit at the zero of F, explicitly
+    top, n = 2.0, 7
+    W, X, Z = strip(Om, R, 0.0, 0.5, n, top)
+    assert W.shape == X.shape == Z.shape == (n, len(Om)) and np.isfinite(Z).all()
+    assert (Z <= top * (1 + 1e-15)).all() and (Z >= 0).all()
+    assert np.array_equal(X[:, 3], np.zeros(n)) and np.allclose(Z[:, 3], np.linspace(0, top, n))
+    for j in (0, 1, 2, 4, 5):
+        J, F_half = melnikov_integrals(pt, Om[j], "homoclinic")
+        rel = 1e-6 + 2 * SADDLE_GAP / abs(F_half)
+        assert np.allclose(Z[:, j], X[:, j] * J / abs(F_half), rtol=rel, atol=0)
+        assert math.isclose(Z[-1, j], top, rel_tol=1e-12) or X[-1, j] == 0.5
+    assert X[-1, 2] < X[-1, 1] and X[-1, 4] < X[-1, 5]     # the edge falls into the pole
+
+
+@pytest.mark.parametrize("kw,word", [(dict(xi_min=0.6), "xi range"), (dict(M0_max=0.0), "M0_max"),
+                                     (dict(n=1), "n = 1"), (dict(R=[1.0]), "shapes")])
+def test_strip_rejects_bad_input_naming_it(kw, word):
+    from dipteran.figures.layout.threshold_surface import strip
+    args = dict(Omega=[1.0, 2.0], R=[1.0, 2.0], xi_min=0.0, xi_max=0.5, n=5, M0_max=2.0) | kw
+    with pytest.raises(ValueError, match=word):
+        strip(**args)
+
+
+def test_strip_leaves_out_columns_without_a_threshold_on_the_axis():
+    # R < 0, R NaN, or xi_min R > M0_max: no part of the column lies in 0 <= M0 <= M0_max
+    from dipteran.figures.layout.threshold_surface import strip
+    _, X, Z = strip([1.0, 2.0, 3.0, 4.0], [-1.0, np.nan, 30.0, 2.0], 0.1, 0.5, 3, 2.0)
+    assert np.isnan(Z[:, :3]).all() and np.isnan(X[:, :3]).all()
+    assert np.allclose(X[:, 3], [0.1, 0.3, 0.5]) and np.allclose(Z[:, 3], [0.2, 0.6, 1.0])

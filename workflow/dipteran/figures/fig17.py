@@ -2,8 +2,9 @@
 
 The layout shared by Figs. 17, 19 and 21 (`draw_thresholds`): (a) the critical surface
 M0 = xi_0 R(Omega_0) over Omega_0-xi_0, up to the top of the M0 axis
-(`layout.threshold_surface.strip`: xi_0 <= M0_max/R, an exact edge); (b) M0 against Omega_0 for a few xi_0; (c) M0 against
-xi_0 for a few Omega_0; (d) xi_0 = M0/R against Omega_0 for a few M0.  Corrected closed form
+(`layout.threshold_surface.strip`: xi_0 <= M0_max/R, an exact edge); (b) M0 against
+Omega_0 for a few xi_0; (c) M0 against xi_0 for a few Omega_0, up to the top alike; (d)
+xi_0 = M0/R against Omega_0 for a few M0.  Corrected closed form
 solid, as printed dashed, and the exact first-order threshold of the full model (10) on the
 separatrix the approximation stands for (xi_0 read as the model's xi) dotted."""
 from __future__ import annotations
