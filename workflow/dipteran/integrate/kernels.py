@@ -145,27 +145,35 @@ def _rk4_plain(th, om, ta, tb, m, par):
 
 
 @nb.njit(cache=True, inline="always")
-def _rk4_general(y, ta, tb, m, par, k1, k2, k3, k4, yt):
-    """The same m RK4 steps for any state (the tangent system), in place on y."""
-    n = y.shape[0]
+def _rk4_tangent(y, ta, tb, m, par):
+    """The same m RK4 steps for the state and its tangent frame (n = 6), all in registers,
+    in place on y: the operations and their order are those of the n = 2 step, component by
+    component, so the result does not depend on how the steps are written out."""
     h = (tb - ta) / m
+    a, b, g, k, x = par[0], par[1], par[2], par[3], par[4]
+    y0, y1, y2, y3, y4, y5 = y[0], y[1], y[2], y[3], y[4], y[5]
     F0 = _force(ta, par)
     for i in range(m):
         Fh = _force(ta + (i + 0.5) * h, par)
         F1 = _force(tb if i == m - 1 else ta + (i + 1) * h, par)
-        _f(F0, y, par, k1)
-        for q in range(n):
-            yt[q] = y[q] + 0.5 * h * k1[q]
-        _f(Fh, yt, par, k2)
-        for q in range(n):
-            yt[q] = y[q] + 0.5 * h * k2[q]
-        _f(Fh, yt, par, k3)
-        for q in range(n):
-            yt[q] = y[q] + h * k3[q]
-        _f(F1, yt, par, k4)
-        for q in range(n):
-            y[q] += h / 6.0 * (k1[q] + 2.0 * (k2[q] + k3[q]) + k4[q])
+        a0, a1, a2, a3, a4, a5 = rhs_tangent(y0, y1, F0, a, b, g, k, x, y2, y3, y4, y5)
+        b0, b1, b2, b3, b4, b5 = rhs_tangent(
+            y0 + 0.5 * h * a0, y1 + 0.5 * h * a1, Fh, a, b, g, k, x, y2 + 0.5 * h * a2,
+            y3 + 0.5 * h * a3, y4 + 0.5 * h * a4, y5 + 0.5 * h * a5)
+        c0, c1, c2, c3, c4, c5 = rhs_tangent(
+            y0 + 0.5 * h * b0, y1 + 0.5 * h * b1, Fh, a, b, g, k, x, y2 + 0.5 * h * b2,
+            y3 + 0.5 * h * b3, y4 + 0.5 * h * b4, y5 + 0.5 * h * b5)
+        d0, d1, d2, d3, d4, d5 = rhs_tangent(
+            y0 + h * c0, y1 + h * c1, F1, a, b, g, k, x, y2 + h * c2, y3 + h * c3,
+            y4 + h * c4, y5 + h * c5)
+        y0 += h / 6.0 * (a0 + 2.0 * (b0 + c0) + d0)
+        y1 += h / 6.0 * (a1 + 2.0 * (b1 + c1) + d1)
+        y2 += h / 6.0 * (a2 + 2.0 * (b2 + c2) + d2)
+        y3 += h / 6.0 * (a3 + 2.0 * (b3 + c3) + d3)
+        y4 += h / 6.0 * (a4 + 2.0 * (b4 + c4) + d4)
+        y5 += h / 6.0 * (a5 + 2.0 * (b5 + c5) + d5)
         F0 = F1
+    y[0], y[1], y[2], y[3], y[4], y[5] = y0, y1, y2, y3, y4, y5
 
 
 @nb.njit(cache=True)
@@ -177,7 +185,6 @@ def rk4(y0, par, t_points, dt_max, out):
     """
     n = y0.shape[0]
     y = y0.copy()
-    k1, k2, k3, k4, yt = (np.empty(n), np.empty(n), np.empty(n), np.empty(n), np.empty(n))
     _copy(y, out[0])
     steps = 0
     for j in range(t_points.shape[0] - 1):
@@ -186,7 +193,7 @@ def rk4(y0, par, t_points, dt_max, out):
         if n == 2:
             y[0], y[1] = _rk4_plain(y[0], y[1], ta, tb, m, par)
         else:
-            _rk4_general(y, ta, tb, m, par, k1, k2, k3, k4, yt)
+            _rk4_tangent(y, ta, tb, m, par)
         steps += m
         _copy(y, out[j + 1])
     return steps
