@@ -1,14 +1,20 @@
 """The first homoclinic/heteroclinic tangency of the full model (10) from the manifolds of the
 saddle orbit: tangency / (xi R) -> 1 as xi -> 0 with R the first-order Melnikov threshold of
 the library, itself checked against an independent Melnikov quadrature (melnikov_oracle: the
-free separatrix integrated from its symmetric point); the separation changes sign at the
-located M0; bad input; and the ext_tangency figure's table against its caption."""
+free separatrix integrated from its symmetric point), at Omega0 = 1 and at the small Omega0
+(0.4 - 0.7) that need multiple shooting of the saddle orbit; the saddle orbit against single
+shooting (forced.shooting) and its small multiplier against Liouville's formula; the located
+M0 against a brute-force scan of the separation; folds refused with a reason; bad input; and
+the ext_tangency figure's table against its caption."""
 import numpy as np
 import pytest
+from scipy.integrate import simpson
 
 import dipteran as D
 from chaos.melnikov_oracle import melnikov_ratio
-from dipteran.chaos.manifolds import separation
+from dipteran.chaos.manifolds import ManifoldFold, geometry, saddle_orbit, separation
+from dipteran.core.numeric import evaluate
+from dipteran.forced.shooting import periodic_orbit
 from dipteran.chaos.melnikov_exact import melnikov_threshold
 from oracles import build
 
@@ -40,6 +46,82 @@ def test_manifolds_separate_below_and_intersect_above_the_tangency():
     above = separation(p.replace(M0=1.05 * tg.M0, Omega=1.0), "homoclinic")
     assert below.max_d < 0 < above.max_d
     assert above.d.min() < 0                              # a transverse crossing: d changes sign
+
+
+@pytest.mark.parametrize("orbit", ["homoclinic", "heteroclinic"])
+def test_multiple_shooting_saddle_orbit_matches_single_shooting_at_omega_1(orbit):
+    # oracle: forced.shooting.periodic_orbit, Newton on the whole-period map (works at Omega0 = 1)
+    p = PROTO.replace(xi=0.05, M0=0.05, Omega=1.0)
+    orb = saddle_orbit(p, geometry(p, orbit))
+    assert len(orb.nodes) > 1
+    single = periodic_orbit(p, orb.y0 + [1e-6, -1e-6])
+    assert np.allclose(single.y0, orb.y0, atol=1e-8)
+    mu = np.sort(np.abs(single.multipliers))
+    assert abs(orb.mu_u / mu[1] - 1) < 1e-7 and abs(orb.mu_s / mu[0] - 1) < 1e-5
+
+
+@pytest.mark.parametrize("orbit", ["homoclinic", "heteroclinic"])
+def test_small_multiplier_at_omega_0_4_obeys_liouville(orbit):
+    # oracle: det(monodromy) = mu_u mu_s = exp(-int_0^T C(theta*)/kappa dT) (Liouville; C the
+    # model's damping coefficient along the orbit).  At Omega0 = 0.4, mu_u ~ 1e8: the product of
+    # the segment Jacobians would give mu_s ~ 1e-8 only to an absolute round-off ~ 1e-8
+    p = PROTO.replace(xi=0.1, M0=0.09, Omega=0.4)
+    orb = saddle_orbit(p, geometry(p, orbit))
+    assert orb.mu_u > 1e6
+    T, n = orb.period, len(orb.nodes)
+    damping = 0.0
+    for k in range(n):
+        t = np.linspace(orb.times[k], orb.times[k] + T / n, 401)
+        tr = D.simulate(p, orb.nodes[k], t[-1], t_eval=t, t0=t[0], rtol=1e-12, atol=1e-13)
+        damping += simpson(evaluate("damping_coefficient", tr.theta, p) / p.kappa, x=t)
+    assert damping > 1e-3                               # the test sees the damping
+    assert abs(np.log(orb.mu_u) + np.log(orb.mu_s) + damping) < 1e-6 * np.log(orb.mu_u)
+
+
+SMALL_OMEGA = (0.4, 0.5, 0.6, 0.7)
+
+
+@pytest.mark.parametrize("orbit", ["homoclinic", "heteroclinic"])
+def test_tangency_over_melnikov_tends_to_one_at_small_omega(orbit):
+    # oracle: D.melnikov_threshold, the first-order Melnikov threshold (an independent route)
+    for Om in SMALL_OMEGA:
+        R = D.melnikov_threshold(PROTO, Om, orbit)
+        dev, err = [], []
+        for xi in (0.02, 0.01, 0.005):
+            tg = D.tangency(PROTO.replace(xi=xi), Om, orbit)
+            dev.append(abs(tg.M0 / (xi * R) - 1))
+            err.append(tg.error / tg.M0)
+        assert max(err) < 1e-5, (Om, err)
+        assert dev[2] < 1e-4 and dev[2] < dev[0], (Om, dev)
+        if orbit == "homoclinic":                      # heteroclinic: already at the error bar
+            assert dev[0] > dev[1] > dev[2] and dev[2] < dev[0] / 4, (Om, dev)
+
+
+@pytest.mark.parametrize("orbit, xi, Om", [("homoclinic", 0.05, 0.5), ("heteroclinic", 0.05, 0.4),
+                                           ("heteroclinic", 0.05, 1.6)])
+def test_tangency_is_the_first_sign_change_of_a_brute_force_scan(orbit, xi, Om):
+    # oracle: the separation g(M0) = max d on a grid from 0.1 to 1.05 x the located M0 (each
+    # orbit continued afresh from the linear response): negative below, positive above; at
+    # (heteroclinic, 1.6) the tangency lies 21 % below Melnikov's first-order value
+    p = PROTO.replace(xi=xi)
+    tg = D.tangency(p, Om, orbit)
+    grid = np.concatenate([np.linspace(0.1, 0.95, 8), [0.999, 1.001, 1.02, 1.05]])
+    g = [separation(p.replace(M0=f * tg.M0, Omega=Om), orbit).max_d for f in grid]
+    assert all(v < 0 for v in g[:9]) and all(v > 0 for v in g[9:]), g
+    assert np.all(np.diff(g) > 0), g                    # one crossing: no earlier tangency
+
+
+def test_tangency_refuses_with_its_reason_where_the_manifolds_fold():
+    # the heteroclinic stable manifold folds in phase before theta = 0 at Omega0 = 1.2, xi = 0.1
+    # (M0 ~ 0.62) before the manifolds touch: an error, not the jump of the spline (which the
+    # previous single-valued measurement returned as M0 = 0.629)
+    p = PROTO.replace(xi=0.1)
+    with pytest.raises(ManifoldFold, match="fold"):
+        D.tangency(p, 1.2, "heteroclinic")
+    below = separation(p.replace(M0=0.6, Omega=1.2), "heteroclinic")
+    assert below.max_d < 0
+    with pytest.raises(ManifoldFold, match="folds in phase"):
+        separation(p.replace(M0=0.65, Omega=1.2), "heteroclinic")
 
 
 def test_tangency_refuses_orbits_that_do_not_exist_and_bad_arguments():

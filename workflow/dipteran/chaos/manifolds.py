@@ -2,12 +2,16 @@
 
 The saddle equilibrium of (11) (theta = 0 for the homoclinic loops of region IV, theta = pi for
 the heteroclinic connections of the saddles +-pi) becomes, under small forcing, a saddle
-periodic orbit: a fixed point y* of the stroboscopic map (`forced.shooting.periodic_orbit`),
-with Floquet multipliers mu_u > 1 > mu_s > 0 and eigenvectors v_u, v_s of its monodromy.  Its
-unstable manifold is grown from the fundamental domain y* + s v_u, s in [s0, s0 mu_u), forward
-in time; the stable one from y* + s v_s, s in [s0, s0/mu_s), backward.  Each such start point
-reaches a section line L across the unperturbed separatrix once; as s sweeps the fundamental
-domain, its crossing time covers exactly one forcing period.  So the crossing coordinate
+periodic orbit y*(T), with Floquet multipliers mu_u > 1 > mu_s > 0.  It is found by multiple
+shooting (`saddle_orbit`: segments over which the saddle stretches by at most
+exp(SEGMENT_STRETCH); one period stretches by mu_u ~ exp(lambda T), 2e8 at Omega0 = 0.4, too
+much for single shooting), and its Floquet vectors by power iteration through the segments.
+Its unstable manifold is grown forward in time from the points y*(t0) + s0 q_u(t0), t0 in
+[0, T), with q_u the T-periodic Floquet vector (`SaddleOrbit.floquet_start`): one fundamental
+domain of the linearised manifold in (T, theta, omega), every point at the same small distance
+s0 from the orbit however large mu_u is; the stable one backward from y*(t0) + s0 q_s(t0).
+Each start point reaches a section line L across the unperturbed separatrix once; as t0 sweeps
+the period, its crossing time covers exactly one forcing period.  So the crossing coordinate
 x_u(tau) (x_s(tau)) as a function of the crossing phase tau in [0, 2 pi/Omega0) is the
 manifold W^u (W^s) of the section map at phase tau, met on L, and
 
@@ -21,6 +25,9 @@ Sections, both crossed where |omega| is large (so the forcing's wiggles cannot f
 homoclinic (right loop, theta > 0): L = {theta = theta_3, omega > 0}, the top of the loop
 (W^u: first rising crossing forward; W^s: first falling crossing backward, past the turning
 point).  Heteroclinic (upper connection -pi -> pi, omega > 0): L = {theta = 0}.  x = omega.
+Under strong forcing a manifold folds back before L (its crossing time is no longer
+increasing in t0, or jumps): x(tau) is then multi-valued, d undefined, and `ManifoldFold` is
+raised instead of a value.
 """
 from __future__ import annotations
 
@@ -29,9 +36,9 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.interpolate import CubicSpline
 
-from dipteran.core.params import Params
-from dipteran.forced.shooting import PeriodicOrbit, periodic_orbit
-from dipteran.integrate.simulate import Event, simulate
+from dipteran.core.params import NAMES, Params
+from dipteran.integrate import kernels
+from dipteran.integrate.simulate import Event, simulate, simulate_ensemble
 from dipteran.statics.landscape import equilibria, stiffness
 
 ORBITS = ("homoclinic", "heteroclinic")
@@ -39,13 +46,26 @@ ORBITS = ("homoclinic", "heteroclinic")
 RTOL, ATOL = 1e-12, 1e-14
 #: longest time a manifold point may take to reach its section
 T_MAX = 400.0
-#: Newton tolerance |P(y*) - y*| of the saddle orbit, relative to mu_u ~ exp(lambda T): the map
-#: stretches integration errors by mu_u; an error of y* along v_u (v_s) only shifts s on W^u
-#: (W^s), so this floor does not move the manifolds
-SADDLE_TOL = 1e-12
+#: multiple shooting of the saddle orbit: the forcing period is cut into segments over which
+#: the saddle stretches by at most exp(SEGMENT_STRETCH).  Single shooting over a whole period
+#: stretches by mu_u ~ exp(lambda T) (2e8 at Omega0 = 0.4 on theta = 0): Newton then leaves the
+#: saddle, and the monodromy's small multiplier drowns in the round-off of its large one.
+SEGMENT_STRETCH = 2.0
+#: Newton tolerance max_k |y_k(t_(k+1)) - y_(k+1)| of the matched segment end points
+SADDLE_TOL = 1e-10
+SADDLE_ITER = 30
 #: the saddle orbit is continued from M0 = M0_START (where the linearisation is accurate) in
 #: steps of M0_STEP x
 M0_START, M0_STEP = 2e-3, 1.25
+#: manifold points are inserted where neighbours separate by more than REFINE x their share
+#: (`_branch`), down to start parameters DU_MIN apart (a fold never resolves)
+REFINE, DU_MIN = 1.5, 1e-7
+
+
+class ManifoldFold(RuntimeError):
+    """A manifold folds back before its section: the first crossings of neighbouring start
+    points jump, or run backwards in phase, so the manifold is no single-valued function of
+    the crossing phase and the separation d(tau) is not defined (strong forcing)."""
 
 
 @dataclass(frozen=True)
@@ -78,11 +98,75 @@ def geometry(p: Params, orbit: str) -> Geometry:
 
 
 @dataclass(frozen=True)
+class SaddleOrbit:
+    """The saddle periodic orbit by multiple shooting: y*(t_k) at the nodes t_k = k T/N
+    (k < N), the segment Jacobians Phi_k = dy(t_(k+1))/dy(t_k), and the unit Floquet vectors
+    v_u, v_s at the nodes with the stretch factors g_u[k] = |Phi_k v_u[k]| and g_s[k] =
+    |Phi_k^-1 v_s[k+1]|: mu_u = prod g_u and 1/mu_s = prod g_s, never read off the product of
+    the Phi_k, whose small multiplier drowns in its round-off."""
+
+    p: Params
+    times: np.ndarray
+    nodes: np.ndarray
+    jacobians: np.ndarray
+    v_u: np.ndarray
+    g_u: np.ndarray
+    v_s: np.ndarray
+    g_s: np.ndarray
+    residual: float
+    iterations: int
+
+    @property
+    def period(self) -> float:
+        return 2 * np.pi / self.p.Omega
+
+    @property
+    def y0(self) -> np.ndarray:
+        return self.nodes[0]
+
+    @property
+    def mu_u(self) -> float:
+        return float(np.exp(np.sum(np.log(self.g_u))))
+
+    @property
+    def mu_s(self) -> float:
+        return float(np.exp(-np.sum(np.log(self.g_s))))
+
+    def floquet_start(self, t0s, stable: bool):
+        """y*(t0) and the periodic Floquet vector q(t0) = exp(-rho t0) Phi(t0, 0) v(0) of the
+        unstable (stable) multiplier, rho = ln(mu)/T, so q(T) = q(0) = v(0), at the times t0s
+        (n,): arrays (n, 2), (n, 2).  The points y*(t0) + s q(t0), t0 in [0, T), are one
+        fundamental domain of the linearised manifold in (T, theta, omega), all a distance ~s
+        from the orbit: every manifold trajectory c exp(rho t) q(t) meets it once, at
+        c exp(rho t0) = s.  One integration per segment, from its node."""
+        T, n = self.period, len(self.times)
+        t0s = np.mod(np.asarray(t0s, float), T)
+        seg = np.minimum((t0s * n / T).astype(int), n - 1)
+        v, logs = (self.v_s, -np.log(self.g_s)) if stable else (self.v_u, np.log(self.g_u))
+        rho = float(np.sum(logs)) / T
+        ys, qs = np.empty((len(t0s), 2)), np.empty((len(t0s), 2))
+        for k in np.unique(seg):
+            amp = np.exp(np.sum(logs[:k]) - rho * self.times[k])      # |q(t_k)|
+            at_node = (seg == k) & (t0s <= self.times[k])
+            ys[at_node], qs[at_node] = self.nodes[k], amp * v[k]
+            inner = np.nonzero((seg == k) & (t0s > self.times[k]))[0]
+            if len(inner) == 0:
+                continue
+            order = inner[np.argsort(t0s[inner])]
+            tr = simulate(self.p, self.nodes[k], float(t0s[order[-1]]), t_eval=t0s[order],
+                          rtol=RTOL, atol=ATOL, t0=float(self.times[k]), tangent=True)
+            ys[order] = tr.y
+            qs[order] = (amp * np.exp(-rho * (t0s[order] - self.times[k])))[:, None] \
+                * (tr.Phi @ v[k])
+        return ys, qs
+
+
+@dataclass(frozen=True)
 class Separation:
     """The manifolds of one saddle orbit met on the section: crossing phases tau and
     coordinates x of W^u and W^s (sorted by phase), the saddle orbit, and d on a fine grid."""
 
-    saddle: PeriodicOrbit
+    saddle: SaddleOrbit
     tau_u: np.ndarray
     x_u: np.ndarray
     tau_s: np.ndarray
@@ -95,89 +179,202 @@ class Separation:
         return float(self.d.max())
 
 
-def _linear_guess(p: Params, geo: Geometry):
-    """The saddle orbit at T = 0 of the linearisation kappa theta'' + K theta = M0 sin(Omega T
-    + phi) about the saddle (K < 0): theta = M0 sin(Omega T + phi)/(K - kappa Omega^2)."""
+def segments(p: Params, geo: Geometry) -> int:
+    """The number N of shooting segments of one forcing period: the saddle's rate lambda
+    (the unstable eigenvalue of (11) linearised there) stretches by at most
+    exp(SEGMENT_STRETCH) over each."""
+    K = float(stiffness(geo.saddle, p))
+    lam = np.sqrt(-K / p.kappa)
+    return max(1, int(np.ceil(lam * 2 * np.pi / p.Omega / SEGMENT_STRETCH)))
+
+
+def _linear_nodes(p: Params, geo: Geometry, times):
+    """The saddle orbit at the node times from the linearisation kappa theta'' + K theta =
+    M0 sin(Omega T + phi) about the saddle (K < 0): theta = M0 sin(Omega T + phi)/(K - kappa
+    Omega^2)."""
     K = float(stiffness(geo.saddle, p))
     amp = p.M0 / (K - p.kappa * p.Omega**2)
-    return geo.saddle + amp * np.sin(p.phi), amp * p.Omega * np.cos(p.phi)
+    ph = p.Omega * times + p.phi
+    return np.column_stack([geo.saddle + amp * np.sin(ph), amp * p.Omega * np.cos(ph)])
 
 
-def _shoot(p: Params, geo: Geometry, guess) -> PeriodicOrbit:
-    lam = np.sqrt(-float(stiffness(geo.saddle, p)) / p.kappa)
-    tol = float(min(1e-4, max(1e-10, SADDLE_TOL * np.exp(lam * 2 * np.pi / p.Omega))))
-    return periodic_orbit(p, guess, tol=tol)
+def _matching(p, times, nodes):
+    """Mismatches y_k(t_(k+1)) - y_(k+1) (cyclic: y_N = y_0) and the segment Jacobians."""
+    ends = np.append(times[1:], 2 * np.pi / p.Omega)
+    out = [simulate(p, y, te, t_eval=[te], rtol=RTOL, atol=ATOL, t0=float(t), tangent=True)
+           for t, y, te in zip(times, nodes, ends)]
+    F = np.array([o.y[-1] for o in out]) - np.roll(nodes, -1, axis=0)
+    return F, np.array([o.Phi[-1] for o in out])
 
 
-def saddle_orbit(p: Params, geo: Geometry) -> PeriodicOrbit:
-    """The saddle orbit at p, continued in M0 from M0_START (linear guess) in steps of M0_STEP,
-    each start the last orbit's offset from the saddle scaled with M0."""
+def _newton_matrix(J):
+    """d(mismatch)/d(nodes): Phi_k on the diagonal blocks, -I on the cyclic superdiagonal."""
+    n = len(J)
+    A = np.zeros((2 * n, 2 * n))
+    for k in range(n):
+        j = (k + 1) % n
+        A[2 * k:2 * k + 2, 2 * k:2 * k + 2] += J[k]
+        A[2 * k:2 * k + 2, 2 * j:2 * j + 2] -= np.eye(2)
+    return A
+
+
+def _shoot(p: Params, nodes) -> SaddleOrbit:
+    """Multiple shooting from `nodes` (at t_k = k T/N): Newton with step halving on the
+    matching conditions of the segments."""
+    n = len(nodes)
+    times = np.arange(n) * (2 * np.pi / p.Omega / n)
+    y = np.array(nodes, float)
+    F, J = _matching(p, times, y)
+    for it in range(1, SADDLE_ITER + 1):
+        dy = np.linalg.solve(_newton_matrix(J), -F.ravel()).reshape(n, 2)
+        lam = 1.0
+        while True:
+            try:
+                F_new, J_new = _matching(p, times, y + lam * dy)
+                if np.abs(F_new).max() < np.abs(F).max() or lam < 1e-3:
+                    break
+            except RuntimeError:                 # the kernel gave up far off the orbit
+                if lam < 1e-3:
+                    raise
+            lam *= 0.5
+        y, F, J = y + lam * dy, F_new, J_new
+        if np.abs(F).max() < SADDLE_TOL:
+            return _floquet(p, times, y, J, float(np.abs(F).max()), it)
+    raise RuntimeError(f"saddle orbit: multiple shooting ({n} segments) did not converge at "
+                       f"{p}: matching error {np.abs(F).max():.3g} after {SADDLE_ITER} "
+                       f"Newton steps")
+
+
+def _power(mats, order, start):
+    """Power iteration of a unit vector through the segment maps mats[k], k in `order`
+    (cyclic): the vectors at the visited nodes, the stretch of each map, and whether one
+    cycle returned the vector to itself (+) or to its opposite (-): the multiplier's sign."""
+    n = len(mats)
+    v, vs, gs = start / np.linalg.norm(start), np.zeros((n, 2)), np.zeros(n)
+    for _ in range(12):
+        v_first = v
+        for k in order:
+            vs[k] = v
+            w = mats[k] @ v
+            gs[k] = np.linalg.norm(w)
+            v = w / gs[k]
+        if abs(abs(v @ v_first) - 1) < 1e-14:
+            return vs, gs, float(np.sign(v @ v_first))
+    raise RuntimeError("saddle orbit: the Floquet vectors do not converge (complex "
+                       "multipliers, or two of nearly equal size: the orbit is not a saddle)")
+
+
+def _floquet(p, times, nodes, J, residual, iterations) -> SaddleOrbit:
+    """Floquet vectors at the nodes, forward through Phi_k for v_u, backward through Phi_k^-1
+    for v_s, oriented theta > 0 at T = 0; the multipliers must be mu_u > 1 > mu_s > 0."""
+    n = len(J)
+    vu, gu, sign_u = _power(J, range(n), np.array([1.0, 0.0]))
+    # backward, Phi_k^-1 maps node k+1 to node k: vb[k] is the vector at node k+1 (mod n)
+    vb, gb, sign_s = _power(np.linalg.inv(J), range(n - 1, -1, -1), np.array([1.0, 0.0]))
+    vs = np.roll(vb, 1, axis=0)
+    vu *= np.sign(vu[0, 0])
+    vs *= np.sign(vs[0, 0])
+    log_mu_u, log_mu_s = np.sum(np.log(gu)), -np.sum(np.log(gb))
+    if sign_u < 0 or sign_s < 0 or not log_mu_u > 0 > log_mu_s:
+        raise RuntimeError(f"saddle orbit: multipliers {sign_u * np.exp(log_mu_u):.4g}, "
+                           f"{sign_s * np.exp(log_mu_s):.4g}: need mu_u > 1 > mu_s > 0")
+    return SaddleOrbit(p, times, nodes, J, vu, gu, vs, gb, residual, iterations)
+
+
+def saddle_orbit(p: Params, geo: Geometry, guess: SaddleOrbit | None = None) -> SaddleOrbit:
+    """The saddle orbit at p by multiple shooting (`segments` of the period).  Without a guess
+    it is continued in M0 from M0_START (linear guess) in steps of M0_STEP, each start the
+    last orbit's offsets from the saddle scaled with M0; a guess (an orbit at another M0, same
+    Omega) is scaled the same way."""
     base = np.array([geo.saddle, 0.0])
+    n = segments(p, geo)
+    if guess is not None:
+        if len(guess.nodes) != n or guess.p.Omega != p.Omega:
+            raise ValueError(f"guess: a SaddleOrbit at Omega = {p.Omega} with {n} nodes, got "
+                             f"Omega = {guess.p.Omega}, {len(guess.nodes)} nodes")
+        return _shoot(p, base + (guess.nodes - base) * (p.M0 / guess.p.M0))
     m = min(p.M0, M0_START)
-    orb = _shoot(p.replace(M0=m), geo, _linear_guess(p.replace(M0=m), geo))
+    times = np.arange(n) * (2 * np.pi / p.Omega / n)
+    orb = _shoot(p.replace(M0=m), _linear_nodes(p.replace(M0=m), geo, times))
     while m < p.M0:
         m_next = min(p.M0, m * M0_STEP)
-        orb = _shoot(p.replace(M0=m_next), geo, base + (orb.y0 - base) * (m_next / m))
+        orb = _shoot(p.replace(M0=m_next), base + (orb.nodes - base) * (m_next / m))
         m = m_next
     return orb
 
 
-def _eigen(orb: PeriodicOrbit):
-    """(mu_u, v_u, mu_s, v_s) of the saddle orbit's monodromy, eigenvectors with theta > 0."""
-    mu, V = np.linalg.eig(orb.monodromy)
-    if np.iscomplexobj(mu) and np.any(np.abs(mu.imag) > 0):
-        raise RuntimeError(f"saddle orbit: complex multipliers {mu}: not a saddle")
-    mu, V = mu.real, V.real
-    iu, is_ = int(np.argmax(np.abs(mu))), int(np.argmin(np.abs(mu)))
-    if not (abs(mu[iu]) > 1 > abs(mu[is_])) or mu[iu] < 0 or mu[is_] < 0:
-        raise RuntimeError(f"saddle orbit: multipliers {mu}: need mu_u > 1 > mu_s > 0")
-    vu, vs = V[:, iu] * np.sign(V[0, iu]), V[:, is_] * np.sign(V[0, is_])
-    return mu[iu], vu, mu[is_], vs
-
-
-def _cross(q: Params, y, t0, geo: Geometry, forward: bool):
-    """(crossing time, omega) of the orbit from (t0, y) on the section L."""
-    t_end = t0 + (1.0 if forward else -1.0) * T_MAX
+def _cross(q: Params, ys, t0s, geo: Geometry, forward: bool):
+    """Crossing times and omega on the section L of the orbits from (t0s[i], ys[i]), all in one
+    ensemble: the start time enters as the forcing phase phi + Omega t0 (system (10) depends
+    on T only through the forcing)."""
+    rows = np.tile(np.array(q.values(), float), (len(t0s), 1))
+    rows[:, NAMES.index("phi")] += q.Omega * np.asarray(t0s)
     # theta rises through the section forward in time (on W^u) and so falls in the order of
     # a backward integration (on W^s)
     direction = 1 if forward else -1
-    tr = simulate(q, y, t_end, t_eval=[t_end], rtol=RTOL, atol=ATOL, t0=t0,
-                  events=[Event("theta", geo.center, direction=direction, terminal=1)])
-    hit = tr.events[0]
-    if len(hit.t) == 0:
-        raise RuntimeError(f"manifold point never reached the {geo.orbit} section")
-    return hit.t[0], hit.y[0][1]
+    ens = simulate_ensemble(rows, ys, direction * T_MAX, method="dop853", rtol=RTOL,
+                            atol=ATOL, max_events=1,
+                            events=[Event("theta", geo.center, direction=direction,
+                                          terminal=1)])
+    hit = ens.events[0]
+    missed = (hit.count == 0) | (ens.status != kernels.OK)
+    if np.any(missed):
+        why = {kernels.STATUS[c] for c in ens.status[missed]}
+        raise RuntimeError(f"{geo.orbit} manifold at M0 = {q.M0:.4g}, Omega0 = {q.Omega:g}: "
+                           f"{int(np.sum(missed))} manifold points did not reach the section "
+                           f"within T_MAX = {T_MAX} (integration: {', '.join(sorted(why))})")
+    return np.asarray(t0s) + hit.t[:, 0], hit.y[:, 0, 1]
 
 
-def _branch(q, y_start, v, mu, geo, forward, s0, points):
-    """Crossing phases and coordinates of manifold points of one fundamental domain: `points`
-    geometric in s, refined (log-s midpoints) until no two neighbours are more than 1.5
-    T/points apart in phase, at most 4 * points in all."""
-    T = 2 * np.pi / q.Omega
-    u = list(np.arange(points + 1) / points)        # s = s0 mu^u; u = 1 is u = 0's image
+def _branch(orb: SaddleOrbit, geo, stable, s0, points):
+    """Crossing phases and coordinates of the manifold points y*(t0) + s0 q(t0) of one
+    fundamental domain (`SaddleOrbit.floquet_start`), t0 = u T, W^u forward and W^s (stable)
+    backward in time: `points` equal steps in u, refined by midpoints wherever neighbours
+    separate, in crossing phase by more than REFINE T/points or on the section by more than
+    REFINE pi ptp(x)/points (the largest step of a sinusoid is pi ptp/points), until none do
+    or neighbours are DU_MIN apart.  ManifoldFold where neighbours still separate: the
+    manifold folds (or nearly folds) before the section."""
+    q, T = orb.p, orb.period
+    u = list(np.arange(points + 1) / points)        # u = 1 is u = 0 one period later
     hits = {}
+    # W^s of the heteroclinic orbit arrives at +pi from the left (theta < pi); W^u leaves -pi
+    sign = -1.0 if geo.orbit == "heteroclinic" and stable else 1.0
+    shift = np.array([0.0 if stable else geo.shift, 0.0])
 
-    def at(ui):
-        if ui not in hits:
-            t_c, x = _cross(q, y_start + s0 * mu**ui * v, 0.0, geo, forward)
-            hits[ui] = (t_c, x)
-        return hits[ui]
+    def at(us):
+        new = np.array([ui for ui in us if ui not in hits])
+        if len(new):
+            y, v = orb.floquet_start(new * T, stable)
+            tc, x = _cross(q, y + shift + sign * s0 * v, new * T, geo, not stable)
+            hits.update(zip(new, zip(tc, x)))
+        return np.array([hits[ui] for ui in us]).T
 
     while True:
-        tc = np.array([at(ui)[0] for ui in u])
-        gaps = np.abs(np.diff(tc))                   # crossing times fall by T over the domain
-        wide = np.nonzero(gaps > 1.5 * T / points)[0]
-        finer = sorted(set(u) | {0.5 * (u[i] + u[i + 1]) for i in wide})
-        if len(wide) == 0 or len(u) > 4 * points or len(finer) == len(u):
+        tc, x = at(u)
+        gaps, steps = np.diff(tc), np.abs(np.diff(x))     # crossing times rise by T in all
+        wide = (np.abs(gaps) > REFINE * T / points) \
+            | (steps > REFINE * np.pi * np.ptp(x) / points)
+        split = np.nonzero(wide & (np.diff(u) > DU_MIN))[0]
+        if len(split) == 0:
             break
-        u = finer
-    if gaps.max() > 0.25 * T:
-        raise RuntimeError(f"{geo.orbit} manifold: crossing phases do not cover the period "
-                           f"(largest gap {gaps.max() / T:.2f} T)")
-    tau = np.mod(tc[:-1], T)
-    x = np.array([at(ui)[1] for ui in u[:-1]])
-    tau, first = np.unique(tau, return_index=True)     # sorted; a repeated phase once
-    return tau, x[first]
+        u = sorted(set(u) | {0.5 * (u[i] + u[i + 1]) for i in split})
+    if np.any(gaps <= 0):
+        i = int(np.argmin(gaps))
+        raise ManifoldFold(f"{geo.orbit} manifold at M0 = {q.M0:.4g}, Omega0 = {q.Omega:g}: "
+                           f"the crossing time falls (by {-gaps[i] / T:.3g} T) from the start "
+                           f"t0/T = {u[i]:.7g} to {u[i + 1]:.7g}: the manifold folds in phase "
+                           f"before the section, so omega on it is no function of the phase "
+                           f"(the forcing is too strong for a single-valued separation d(tau))")
+    if np.any(wide):
+        i = int(np.argmax(np.where(wide, np.abs(gaps) / T + steps / np.ptp(x), 0.0)))
+        raise ManifoldFold(f"{geo.orbit} manifold at M0 = {q.M0:.4g}, Omega0 = {q.Omega:g}: "
+                           f"between the neighbouring starts t0/T = {u[i]:.7g}, {u[i + 1]:.7g} "
+                           f"the first crossing of the section jumps by {abs(gaps[i]) / T:.3g} T in "
+                           f"phase and by {steps[i]:.3g} in omega: the manifold folds back "
+                           f"before the section (the forcing is too strong for a "
+                           f"single-valued separation d(tau))")
+    tau, first = np.unique(np.mod(tc[:-1], T), return_index=True)   # sorted, each once
+    return tau, x[:-1][first]
 
 
 def _periodic_spline(tau, x, T):
@@ -186,21 +383,17 @@ def _periodic_spline(tau, x, T):
 
 
 def separation(p: Params, orbit: str = "homoclinic", s0: float = 1e-7, points: int = 64,
-               fine: int = 4096, guess=None) -> Separation:
+               fine: int = 4096, guess: SaddleOrbit | None = None) -> Separation:
     """The manifolds of the saddle orbit at p (its M0, Omega, xi) on the section of `orbit`,
     and d(tau) = x_u - x_s on `fine` phases (periodic cubic splines through each).
-    guess: the saddle orbit's (theta, omega) at T = 0 (default: from the linearisation)."""
+    guess: the saddle orbit at another M0 (default: continued from the linearisation)."""
     geo = geometry(p, orbit)
     if p.M0 <= 0:
         raise ValueError(f"p.M0 = {p.M0}: must be > 0 (the saddle orbit needs forcing)")
-    orb = saddle_orbit(p, geo) if guess is None else _shoot(p, geo, guess)
-    mu_u, vu, mu_s, vs = _eigen(orb)
+    orb = saddle_orbit(p, geo, guess)
     T = orb.period
-    start_u = orb.y0 + np.array([geo.shift, 0.0])
-    if orbit == "heteroclinic":
-        vs = -vs                                  # arrive at +pi from the left (theta < pi)
-    tu, xu = _branch(p, start_u, vu, mu_u, geo, True, s0, points)
-    ts, xs = _branch(p, orb.y0, vs, 1.0 / mu_s, geo, False, s0, points)
+    tu, xu = _branch(orb, geo, False, s0, points)
+    ts, xs = _branch(orb, geo, True, s0, points)
     tau = np.linspace(0.0, T, fine, endpoint=False)
     d = _periodic_spline(tu, xu, T)(tau) - _periodic_spline(ts, xs, T)(tau)
     return Separation(orb, tu, xu, ts, xs, tau, d)

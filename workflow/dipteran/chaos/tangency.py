@@ -18,11 +18,13 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.optimize import brentq
 
-from dipteran.chaos.manifolds import ORBITS, geometry, separation
+from dipteran.chaos.manifolds import ORBITS, ManifoldFold, geometry, separation
 from dipteran.core.params import Params
 
 #: relative tolerance of the root in M0
 XTOL = 1e-6
+#: times a bracket end where the manifolds fold is moved halfway to the other end
+FOLD_RETRIES = 6
 
 
 @dataclass(frozen=True)
@@ -46,29 +48,52 @@ def _g(p, orbit, s0, points):
     def g(M0):
         calls.append(M0)
         near = min(known, key=lambda m: abs(m - M0)) if known else None
-        guess = None if near is None else base + known[near] * (M0 / near)
-        sep = separation(p.replace(M0=float(M0)), orbit, s0=s0, points=points, guess=guess)
-        known[M0] = sep.saddle.y0 - base            # the orbit's offset grows like M0
+        sep = separation(p.replace(M0=float(M0)), orbit, s0=s0, points=points,
+                         guess=None if near is None else known[near])
+        known[M0] = sep.saddle
         return sep.max_d
 
-    base = np.array([geometry(p, orbit).saddle, 0.0])
     return g, calls
 
 
+def _valid_upper(g, lo, hi):
+    """(M0, g) at hi or, where the manifolds fold there (strong forcing), at the first of hi
+    moved FOLD_RETRIES times halfway to lo where they do not."""
+    for _ in range(FOLD_RETRIES):
+        try:
+            return hi, g(hi)
+        except ManifoldFold:
+            hi = lo + 0.5 * (hi - lo)
+    try:
+        return hi, g(hi)
+    except ManifoldFold as fold:
+        raise ManifoldFold(f"tangency: the manifolds fold before their section for every M0 "
+                           f"tried in ({lo:.4g}, {hi:.4g}], above the last M0 = {lo:.4g} "
+                           f"where they do not (and do not yet touch): no tangency on the "
+                           f"section. {fold}") from None
+
+
 def _locate(p, orbit, guess, s0, points):
-    """The root of g by growing a bracket from guess (g is nearly linear in M0)."""
+    """The root of g by growing a bracket from guess (g is nearly linear in M0).  Both ends
+    must be evaluated, so an end where the manifolds fold is moved towards the other one."""
     g, calls = _g(p, orbit, s0, points)
     lo, hi = 0.8 * guess, 1.25 * guess
-    g_lo = g(lo)
-    while g_lo >= 0 and lo > 1e-6 * guess:       # the tangency lies below: step down
+    while True:                                       # step down until g(lo) < 0
+        try:
+            g_lo = g(lo)
+        except ManifoldFold:
+            if lo < 1e-3 * guess:
+                raise
+            g_lo = np.nan
+        if g_lo < 0 or lo < 1e-6 * guess:
+            break
         hi, lo = lo, 0.5 * lo
-        g_lo = g(lo)
-    g_hi = g(hi) if g_lo < 0 else np.nan
+    hi, g_hi = _valid_upper(g, lo, hi) if g_lo < 0 else (hi, np.nan)
     for _ in range(30):
         if g_lo < 0 < g_hi:
             break
-        lo, g_lo, hi = hi, g_hi, 1.25 * hi           # step up, continuing the saddle orbit
-        g_hi = g(hi)
+        lo, g_lo = hi, g_hi                           # step up, continuing the saddle orbit
+        hi, g_hi = _valid_upper(g, lo, 1.25 * hi)
     else:
         raise RuntimeError(f"tangency: no sign change of the manifold separation for M0 in "
                            f"[{lo:.3g}, {hi:.3g}] at Omega0 = {p.Omega}, xi = {p.xi}")
