@@ -4,13 +4,14 @@ Oracles: mutation (a printed form with one factor, sign or exponent changed must
 "agrees"; the derived form put in the printed one's place must give "agrees"), the definition
 of each threshold (values just inside / outside), and a source scan for verdict literals.
 The fast route (sympy simplification off, few random points) keeps this under a minute; the
-verdicts it gives are compared with the full route in test_fast_route_gives_the_verdicts_of_...
-(slow)."""
+verdicts it gives are compared with the full route, the session rebuild's audit table, in
+test_fast_route_gives_the_verdicts_of_the_full_route."""
 import ast
 from dataclasses import replace
 from functools import lru_cache
 from pathlib import Path
 
+import pandas as pd
 import pytest
 import sympy as sp
 
@@ -185,7 +186,9 @@ def test_no_verdict_literal_outside_the_engine():
     assert not found, f"verdict literals outside dipteran/audit/engine.py: {found}"
 
 
-@pytest.mark.slow
-def test_fast_route_gives_the_verdicts_of_the_full_route():
-    full = {r.equation: r.verdict for r in E.run(E.Settings(points=60, dps=30))}
-    assert full == verdicts()
+def test_fast_route_gives_the_verdicts_of_the_full_route(rebuild):
+    """The full route is the rebuild's audit (config `audit:`: sympy first, then 200 points
+    at 30 digits), read from its table rather than computed a second time."""
+    table = pd.read_csv(rebuild / "results" / "tables" / "equation_audit.csv", dtype=str)
+    full = dict(zip(table["equation"], table["verdict"]))
+    assert len(full) == len(table) and full == verdicts()

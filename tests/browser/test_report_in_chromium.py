@@ -57,8 +57,7 @@ def test_every_internal_link_resolves(browser, page):
     _open(browser, page)
     links = browser.execute_script(
         "return [...document.links].map(a => a.href)")
-    here = (REPORT / page).as_uri()
-    missing = []
+    missing, fragments = [], {}
     for href in links:
         url = urlparse(href)
         if url.scheme != "file":
@@ -68,13 +67,12 @@ def test_every_internal_link_resolves(browser, page):
         if not target.exists():
             missing.append(f"{href}: no such file")
         elif url.fragment:
-            browser.get(href.split("#")[0]) if not href.startswith(here) else None
-            found = browser.execute_script("return document.getElementById(arguments[0]) !== null",
-                                           unquote(url.fragment))
-            if not found:
-                missing.append(f"{href}: no element with that id")
-            if not href.startswith(here):
-                _open(browser, page)
+            fragments.setdefault(target, []).append((href, unquote(url.fragment)))
+    for target, wanted in fragments.items():          # each linked page loaded once
+        browser.get(target.as_uri())
+        ids = set(browser.execute_script(
+            "return [...document.querySelectorAll('[id]')].map(e => e.id)"))
+        missing += [f"{href}: no element with that id" for href, f in wanted if f not in ids]
     assert not missing, missing
 
 
