@@ -1236,6 +1236,21 @@ NOTE_CHECKS = {
 }
 
 
+def ext_tangency_offsets(orbit):
+    """100 (tangency / Melnikov - 1) at the tangency points of (d), Omega0 -> value."""
+    d = rows("ext_tangency", "d")
+    tg, mel = d[d.series == f"tangency:{orbit}"], d[d.series == f"melnikov:{orbit}"]
+    return dict(zip(tg.x, 100 * (tg.y.to_numpy() / np.interp(tg.x, mel.x, mel.y) - 1)))
+
+
+CHECKS["ext_tangency"] = {
+    "0.3": (lambda: np.abs(list(ext_tangency_offsets("heteroclinic").values())), "<="),
+    "1.5": (lambda: [cfg("ext_tangency")["model"]["beta"], -ext_tangency_offsets("homoclinic")[0.5]],
+            "="),
+    "0.8": (lambda: ext_tangency_offsets("homoclinic")[1.6], "="),
+}
+
+
 #: not yet checked, literally (may only shrink; see the module docstring)
 BACKLOG = {
 }

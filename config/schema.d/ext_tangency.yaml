@@ -51,9 +51,9 @@ properties:
         type: array
         minItems: 1
         maxItems: 12
-        items: {type: number, minimum: 0.6, maximum: 3}
+        items: {type: number, minimum: 0.4, maximum: 3}
       heteroclinic:
         type: array
         minItems: 1
         maxItems: 12
-        items: {type: number, minimum: 0.6, maximum: 3}
+        items: {type: number, minimum: 0.4, maximum: 3}

@@ -4,7 +4,10 @@ g(M0) = max over the phase of the manifold separation d (`chaos.manifolds.separa
 negative while the unstable manifold of the saddle orbit lies inside the stable one and
 crosses zero where they first touch: the tangency, above which the manifolds intersect
 transversally (a horseshoe: Smale-Birkhoff).  It is located by bracketing and bisection-safe
-root finding (Brent) in M0.  Melnikov's first-order prediction of the same point is
+root finding (Brent) in M0.  Where the manifolds fold before their section (strong forcing,
+`chaos.manifolds.ManifoldFold`) g is undefined: a bracket end there is moved towards the
+other, and if the manifolds fold before they touch, the fold is raised, never a value.
+Melnikov's first-order prediction of the same point is
 p.xi * R(Omega0) (`chaos.melnikov.melnikov_threshold`); the ratio tends to 1 as xi -> 0.
 
 The error estimate is the change of the located M0 when the manifolds are resolved twice as
@@ -107,7 +110,9 @@ def tangency(p: Params, Omega: float, orbit: str = "homoclinic", guess: float | 
     ('homoclinic' | 'heteroclinic') tangency at forcing frequency Omega.
 
     guess: a starting M0 (default 2 xi, then the bracket grows); points, s0: resolution of
-    the manifolds.  ValueError where the orbit does not exist at p or xi = 0."""
+    the manifolds.  ValueError where the orbit does not exist at p or xi = 0; ManifoldFold
+    (a RuntimeError) where the manifolds fold before their section before they touch;
+    RuntimeError where the saddle orbit is lost (no saddle at that forcing)."""
     if not isinstance(p, Params):
         raise ValueError(f"p: must be a dipteran.Params, got {type(p).__name__}")
     if orbit not in ORBITS:
