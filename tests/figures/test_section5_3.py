@@ -252,3 +252,27 @@ def test_strip_leaves_out_columns_without_a_threshold_on_the_axis():
     _, X, Z = strip([1.0, 2.0, 3.0, 4.0], [-1.0, np.nan, 30.0, 2.0], 0.1, 0.5, 3, 2.0)
     assert np.isnan(Z[:, :3]).all() and np.isnan(X[:, :3]).all()
     assert np.allclose(X[:, 3], [0.1, 0.3, 0.5]) and np.allclose(Z[:, 3], [0.2, 0.6, 1.0])
+
+
+def test_shown_runs_curves_to_the_axis_edge_and_never_across_a_pole():
+    """Random curves with poles: every point inside [0, top] is drawn, every drawn point
+    outside has a neighbour inside, and no drawn segment joins a point above the top to one
+    below the bottom (a line across a pole)."""
+    from dipteran.figures.fig17 import shown
+    rng = np.random.default_rng(3)
+    for _ in range(200):
+        y = rng.standard_cauchy(40)
+        top = 2.0
+        s = shown(y, top)
+        inside = (y >= 0) & (y <= top)
+        assert np.array_equal(s[inside], y[inside])
+        out = np.flatnonzero(np.isfinite(s) & ~inside)
+        assert all(inside[max(i - 1, 0):i + 2].any() for i in out)
+        side = np.where(inside, 0, np.where(y > top, 1, -1))
+        for i in np.flatnonzero(~inside):         # an edge point is drawn unless by a pole
+            nb = side[max(i - 1, 0):i + 2]
+            if (nb == 0).any() and not (nb == -side[i]).any():
+                assert np.isfinite(s[i]), (i, y[max(i - 1, 0):i + 2])
+        drawn = np.isfinite(s[:-1]) & np.isfinite(s[1:])
+        across = ((s[:-1] > top) & (s[1:] < 0)) | ((s[:-1] < 0) & (s[1:] > top))
+        assert not (drawn & across).any()

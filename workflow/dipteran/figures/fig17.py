@@ -57,10 +57,22 @@ def _span(r: dict, geometric: bool = False) -> np.ndarray:
     return (np.geomspace if geometric else np.linspace)(r["min"], r["max"], r["n"])
 
 
-def shown(y, top):
-    """y with the points above the axis (and their segments) left out of the drawing."""
+def shown(y, top, bottom=0.0):
+    """y with the points outside [bottom, top] left out of the drawing, except those next to
+    a point inside: the segment between them is drawn and the axes clip it at their edge, so
+    a curve runs exactly to the edge.  A point above and a point below never join (no line
+    across a pole, where R jumps from +inf to -inf): both are left out."""
     y = np.asarray(y, dtype=float)
-    return np.where(y > top, np.nan, y)
+    inside = np.asarray((y >= bottom) & (y <= top))
+    near = inside.copy()
+    near[1:] |= inside[:-1]
+    near[:-1] |= inside[1:]
+    with np.errstate(invalid="ignore"):
+        side = np.where(inside, 0, np.sign(y - top) + np.sign(y - bottom))     # +-2 outside
+    flip = np.zeros_like(inside)
+    flip[1:] |= side[1:] * side[:-1] < 0
+    flip[:-1] |= side[:-1] * side[1:] < 0
+    return np.where(near & ~flip & np.isfinite(y), y, np.nan)
 
 
 def legend_below(ax, ncol=4):
