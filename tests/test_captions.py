@@ -1244,9 +1244,10 @@ def ext_tangency_offsets(orbit):
 
 
 CHECKS["ext_tangency"] = {
-    "0.3": (lambda: np.abs(list(ext_tangency_offsets("heteroclinic").values())), "<="),
-    "1.5": (lambda: [cfg("ext_tangency")["model"]["beta"], -ext_tangency_offsets("homoclinic")[0.5]],
-            "="),
+    "0.3": (lambda: [abs(v) for o, v in ext_tangency_offsets("heteroclinic").items() if o <= 1],
+            "<="),
+    "2.9": (lambda: -ext_tangency_offsets("heteroclinic")[1.2], "="),
+    "2.5": (lambda: -ext_tangency_offsets("homoclinic")[0.4], "="),
     "0.8": (lambda: ext_tangency_offsets("homoclinic")[1.6], "="),
 }
 

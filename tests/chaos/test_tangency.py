@@ -4,7 +4,8 @@ the library, itself checked against an independent Melnikov quadrature (melnikov
 free separatrix integrated from its symmetric point), at Omega0 = 1 and at the small Omega0
 (0.4 - 0.7) that need multiple shooting of the saddle orbit; the saddle orbit against single
 shooting (forced.shooting) and its small multiplier against Liouville's formula; the located
-M0 against a brute-force scan of the separation; folds refused with a reason; bad input; and
+M0 against a brute-force scan of the separation; a manifold folded in phase measured along its
+trace, one folded back refused with a reason; bad input; and
 the ext_tangency figure's table against its caption."""
 import numpy as np
 import pytest
@@ -12,7 +13,7 @@ from scipy.integrate import simpson
 
 import dipteran as D
 from chaos.melnikov_oracle import melnikov_ratio
-from dipteran.chaos.manifolds import ManifoldFold, geometry, saddle_orbit, separation
+from dipteran.chaos.manifolds import ManifoldFold, _branch, geometry, saddle_orbit, separation
 from dipteran.core.numeric import evaluate
 from dipteran.forced.shooting import periodic_orbit
 from dipteran.chaos.melnikov_exact import melnikov_threshold
@@ -98,11 +99,12 @@ def test_tangency_over_melnikov_tends_to_one_at_small_omega(orbit):
 
 
 @pytest.mark.parametrize("orbit, xi, Om", [("homoclinic", 0.05, 0.5), ("heteroclinic", 0.05, 0.4),
-                                           ("heteroclinic", 0.05, 1.6)])
+                                           ("heteroclinic", 0.05, 1.6), ("heteroclinic", 0.1, 1.2)])
 def test_tangency_is_the_first_sign_change_of_a_brute_force_scan(orbit, xi, Om):
     # oracle: the separation g(M0) = max d on a grid from 0.1 to 1.05 x the located M0 (each
     # orbit continued afresh from the linear response): negative below, positive above; at
-    # (heteroclinic, 1.6) the tangency lies 21 % below Melnikov's first-order value
+    # (heteroclinic, 1.6) the tangency lies 21 % below Melnikov's first-order value; at
+    # (heteroclinic, 0.1, 1.2) W^u folds in phase below the tangency
     p = PROTO.replace(xi=xi)
     tg = D.tangency(p, Om, orbit)
     grid = np.concatenate([np.linspace(0.1, 0.95, 8), [0.999, 1.001, 1.02, 1.05]])
@@ -111,17 +113,38 @@ def test_tangency_is_the_first_sign_change_of_a_brute_force_scan(orbit, xi, Om):
     assert np.all(np.diff(g) > 0), g                    # one crossing: no earlier tangency
 
 
-def test_tangency_refuses_with_its_reason_where_the_manifolds_fold():
-    # the heteroclinic stable manifold folds in phase before theta = 0 at Omega0 = 1.2, xi = 0.1
-    # (M0 ~ 0.62) before the manifolds touch: an error, not the jump of the spline (which the
-    # previous single-valued measurement returned as M0 = 0.629)
+def test_tangency_refuses_with_its_reason_where_a_manifold_folds_back_before_the_section():
+    # at Omega0 = 1.7, xi = 0.1 the homoclinic W^u folds back before theta = theta_3 (a start
+    # point's first crossing jumps: its trajectory grazes the section) from M0 ~ 0.51, before
+    # the manifolds touch: an error, never a value
     p = PROTO.replace(xi=0.1)
     with pytest.raises(ManifoldFold, match="fold"):
-        D.tangency(p, 1.2, "heteroclinic")
-    below = separation(p.replace(M0=0.6, Omega=1.2), "heteroclinic")
-    assert below.max_d < 0
-    with pytest.raises(ManifoldFold, match="folds in phase"):
-        separation(p.replace(M0=0.65, Omega=1.2), "heteroclinic")
+        D.tangency(p, 1.7, "homoclinic")
+    assert separation(p.replace(M0=0.5, Omega=1.7), "homoclinic").max_d < 0
+    with pytest.raises(ManifoldFold, match="jumps"):
+        separation(p.replace(M0=0.55, Omega=1.7), "homoclinic")
+    for orbit in ("homoclinic", "heteroclinic"):     # at Omega0 = 2 and the Melnikov amplitude
+        q = p.replace(Omega=2.0, M0=0.1 * D.melnikov_threshold(p, 2.0, orbit))
+        with pytest.raises(RuntimeError, match="not a saddle"):
+            saddle_orbit(q, geometry(q, orbit))
+
+
+def test_a_manifold_folded_in_phase_is_measured_along_its_trace_and_melnikov_still_holds():
+    # at Omega0 = 1.2 the heteroclinic W^u folds in phase (its crossing time falls somewhere)
+    # from M0 ~ 0.62, below the tangency at xi = 0.1 (before the fold was refused: a spline
+    # through the folded points had returned a jump at 0.629).  oracle: D.melnikov_threshold:
+    # the deviation of tangency/(xi R) from 1 falls smoothly with xi, the folded point included
+    p = PROTO.replace(xi=0.1, M0=0.7, Omega=1.2)
+    geo = geometry(p, "heteroclinic")
+    orb = saddle_orbit(p, geo)
+    assert not _branch(orb, geo, False, 1e-7, 64).graph and _branch(orb, geo, True, 1e-7, 64).graph
+    R = D.melnikov_threshold(PROTO, 1.2, "heteroclinic")
+    dev = {xi: 1 - D.tangency(PROTO.replace(xi=xi), 1.2, "heteroclinic").M0 / (xi * R)
+           for xi in (0.1, 0.05, 0.025)}
+    assert 0 < dev[0.025] < dev[0.05] < dev[0.1] < 0.05, dev
+    # between linear and quadratic in xi (quadratic as xi -> 0, as at Omega0 = 1 in panel (c)
+    # of ext_tangency); the jump at 0.629 would have been 14x dev[0.05]
+    assert 1.5 < dev[0.1] / dev[0.05] < 4 and 2 < dev[0.05] / dev[0.025] < 4.5, dev
 
 
 def test_tangency_refuses_orbits_that_do_not_exist_and_bad_arguments():
@@ -146,7 +169,14 @@ def test_ext_tangency_table_shows_the_ratio_trend_and_tangencies_on_the_melnikov
         tg = table[(table.panel == "d") & (table.series == f"tangency:{orbit}")]
         mel = table[(table.panel == "d") & (table.series == f"melnikov:{orbit}")]
         pred = np.interp(tg.x, mel.x, mel.y)
-        assert np.all(np.abs(tg.y / pred - 1) < 0.02)      # caption: the points sit on the curves
+        assert np.all(np.abs(tg.y / pred - 1) < 0.03)      # caption: the points sit on the curves
+    # caption: the heteroclinic deviation falls roughly as xi^2, the homoclinic one is within its
+    # error bar from xi = 0.02 down
+    r = table[(table.panel == "c") & (table.series == "ratio:heteroclinic")]
+    slope = np.polyfit(np.log(r.x), np.log(np.abs(r.y - 1)), 1)[0]
+    assert 1.5 < slope < 2.5, slope
+    r = table[(table.panel == "c") & (table.series == "ratio:homoclinic") & (table.x <= 0.02)]
+    assert len(r) >= 2 and np.all(np.abs(r.y - 1) < r.z)
     # caption: the homoclinic deviation is far smaller than the heteroclinic one
     for xi in cfg["xi"]["homoclinic"]:
         h = table[(table.panel == "c") & (table.series == "ratio:homoclinic") & (table.x == xi)].y

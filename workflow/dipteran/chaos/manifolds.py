@@ -25,8 +25,10 @@ Sections, both crossed where |omega| is large (so the forcing's wiggles cannot f
 homoclinic (right loop, theta > 0): L = {theta = theta_3, omega > 0}, the top of the loop
 (W^u: first rising crossing forward; W^s: first falling crossing backward, past the turning
 point).  Heteroclinic (upper connection -pi -> pi, omega > 0): L = {theta = 0}.  x = omega.
-Under strong forcing a manifold folds back before L (its crossing time is no longer
-increasing in t0, or jumps): x(tau) is then multi-valued, d undefined, and `ManifoldFold` is
+Under strong forcing a manifold folds in phase before L (its crossing time falls somewhere
+as t0 rises): x(tau) is then multi-valued, and d is measured along that manifold against the
+other one, which must still be a function of the phase.  Where both fold, or a manifold's
+first crossing jumps (it folds back before L and a trajectory grazes L), `ManifoldFold` is
 raised instead of a value.
 """
 from __future__ import annotations
@@ -63,9 +65,9 @@ REFINE, DU_MIN = 1.5, 1e-7
 
 
 class ManifoldFold(RuntimeError):
-    """A manifold folds back before its section: the first crossings of neighbouring start
-    points jump, or run backwards in phase, so the manifold is no single-valued function of
-    the crossing phase and the separation d(tau) is not defined (strong forcing)."""
+    """The manifolds fold before their section (strong forcing): the first crossings of
+    neighbouring start points jump, or both manifolds fold in phase, so their separation on
+    the section is not defined."""
 
 
 @dataclass(frozen=True)
@@ -164,7 +166,8 @@ class SaddleOrbit:
 @dataclass(frozen=True)
 class Separation:
     """The manifolds of one saddle orbit met on the section: crossing phases tau and
-    coordinates x of W^u and W^s (sorted by phase), the saddle orbit, and d on a fine grid."""
+    coordinates x of W^u and W^s (sorted by phase; in the order of the start where that
+    manifold folds in phase), the saddle orbit, and d at the phases tau (see `separation`)."""
 
     saddle: SaddleOrbit
     tau_u: np.ndarray
@@ -326,14 +329,41 @@ def _cross(q: Params, ys, t0s, geo: Geometry, forward: bool):
     return np.asarray(t0s) + hit.t[:, 0], hit.y[:, 0, 1]
 
 
-def _branch(orb: SaddleOrbit, geo, stable, s0, points):
-    """Crossing phases and coordinates of the manifold points y*(t0) + s0 q(t0) of one
-    fundamental domain (`SaddleOrbit.floquet_start`), t0 = u T, W^u forward and W^s (stable)
+@dataclass(frozen=True)
+class Branch:
+    """One manifold met on the section: start parameters u = t0/T in [0, 1), crossing times tc
+    (rising by T over the domain) and coordinates x; graph: tc strictly rising, so x is a
+    function of the crossing phase (else the manifold folds in phase before the section)."""
+
+    u: np.ndarray
+    tc: np.ndarray
+    x: np.ndarray
+    graph: bool
+
+    def spline(self, T):
+        """x as a periodic cubic spline of the crossing phase (a graph only)."""
+        tau, first = np.unique(np.mod(self.tc, T), return_index=True)   # sorted, each once
+        return CubicSpline(np.append(tau, tau[0] + T), np.append(self.x[first], self.x[first][0]),
+                           bc_type="periodic")
+
+    def curve(self, T, fine):
+        """(crossing phase, x) at `fine` equal steps of u, from periodic cubic splines in u of
+        x and of tc - u T: the manifold's trace on the section even where it folds in phase."""
+        uu = np.append(self.u, 1.0)
+        lag = CubicSpline(uu, np.append(self.tc - self.u * T, self.tc[0]), bc_type="periodic")
+        x = CubicSpline(uu, np.append(self.x, self.x[0]), bc_type="periodic")
+        uf = np.arange(fine) / fine
+        return np.mod(lag(uf) + uf * T, T), x(uf)
+
+
+def _branch(orb: SaddleOrbit, geo, stable, s0, points) -> Branch:
+    """The manifold points y*(t0) + s0 q(t0) of one fundamental domain
+    (`SaddleOrbit.floquet_start`), t0 = u T, met on the section, W^u forward and W^s (stable)
     backward in time: `points` equal steps in u, refined by midpoints wherever neighbours
     separate, in crossing phase by more than REFINE T/points or on the section by more than
     REFINE pi ptp(x)/points (the largest step of a sinusoid is pi ptp/points), until none do
-    or neighbours are DU_MIN apart.  ManifoldFold where neighbours still separate: the
-    manifold folds (or nearly folds) before the section."""
+    or neighbours are DU_MIN apart.  ManifoldFold where neighbours still separate: the first
+    crossing jumps, the manifold folds back before the section (a trajectory grazes it)."""
     q, T = orb.p, orb.period
     u = list(np.arange(points + 1) / points)        # u = 1 is u = 0 one period later
     hits = {}
@@ -358,42 +388,48 @@ def _branch(orb: SaddleOrbit, geo, stable, s0, points):
         if len(split) == 0:
             break
         u = sorted(set(u) | {0.5 * (u[i] + u[i + 1]) for i in split})
-    if np.any(gaps <= 0):
-        i = int(np.argmin(gaps))
-        raise ManifoldFold(f"{geo.orbit} manifold at M0 = {q.M0:.4g}, Omega0 = {q.Omega:g}: "
-                           f"the crossing time falls (by {-gaps[i] / T:.3g} T) from the start "
-                           f"t0/T = {u[i]:.7g} to {u[i + 1]:.7g}: the manifold folds in phase "
-                           f"before the section, so omega on it is no function of the phase "
-                           f"(the forcing is too strong for a single-valued separation d(tau))")
+    name = f"{geo.orbit} {'W^s' if stable else 'W^u'} at M0 = {q.M0:.4g}, Omega0 = {q.Omega:g}"
     if np.any(wide):
         i = int(np.argmax(np.where(wide, np.abs(gaps) / T + steps / np.ptp(x), 0.0)))
-        raise ManifoldFold(f"{geo.orbit} manifold at M0 = {q.M0:.4g}, Omega0 = {q.Omega:g}: "
-                           f"between the neighbouring starts t0/T = {u[i]:.7g}, {u[i + 1]:.7g} "
-                           f"the first crossing of the section jumps by {abs(gaps[i]) / T:.3g} T in "
-                           f"phase and by {steps[i]:.3g} in omega: the manifold folds back "
-                           f"before the section (the forcing is too strong for a "
-                           f"single-valued separation d(tau))")
-    tau, first = np.unique(np.mod(tc[:-1], T), return_index=True)   # sorted, each once
-    return tau, x[:-1][first]
-
-
-def _periodic_spline(tau, x, T):
-    return CubicSpline(np.concatenate([tau, [tau[0] + T]]), np.concatenate([x, [x[0]]]),
-                       bc_type="periodic")
+        raise ManifoldFold(f"{name}: between the neighbouring starts t0/T = {u[i]:.7g}, "
+                           f"{u[i + 1]:.7g} the first crossing of the section jumps by "
+                           f"{abs(gaps[i]) / T:.3g} T in phase and by {steps[i]:.3g} in omega: "
+                           f"the manifold folds back before the section (the forcing is too "
+                           f"strong for a separation on it)")
+    return Branch(np.array(u[:-1]), tc[:-1], x[:-1], bool(np.all(gaps > 0)))
 
 
 def separation(p: Params, orbit: str = "homoclinic", s0: float = 1e-7, points: int = 64,
                fine: int = 4096, guess: SaddleOrbit | None = None) -> Separation:
     """The manifolds of the saddle orbit at p (its M0, Omega, xi) on the section of `orbit`,
-    and d(tau) = x_u - x_s on `fine` phases (periodic cubic splines through each).
-    guess: the saddle orbit at another M0 (default: continued from the linearisation)."""
+    and their separation d on `fine` points: d(tau) = x_u - x_s on equal phases (periodic
+    cubic splines through each) where both are functions of the phase; where one manifold
+    folds in phase, d = x - (the other's x at the same phase) along it, at `fine` equal steps
+    of its start parameter (`Branch.curve`): it crosses the other iff d > 0 somewhere.
+    ManifoldFold where both fold.  guess: the saddle orbit at another M0 (default: continued
+    from the linearisation)."""
     geo = geometry(p, orbit)
     if p.M0 <= 0:
         raise ValueError(f"p.M0 = {p.M0}: must be > 0 (the saddle orbit needs forcing)")
     orb = saddle_orbit(p, geo, guess)
     T = orb.period
-    tu, xu = _branch(orb, geo, False, s0, points)
-    ts, xs = _branch(orb, geo, True, s0, points)
-    tau = np.linspace(0.0, T, fine, endpoint=False)
-    d = _periodic_spline(tu, xu, T)(tau) - _periodic_spline(ts, xs, T)(tau)
-    return Separation(orb, tu, xu, ts, xs, tau, d)
+    bu, bs = _branch(orb, geo, False, s0, points), _branch(orb, geo, True, s0, points)
+    if bu.graph and bs.graph:
+        tau = np.linspace(0.0, T, fine, endpoint=False)
+        d = bu.spline(T)(tau) - bs.spline(T)(tau)
+    elif bs.graph:
+        tau, x = bu.curve(T, fine)
+        d = x - bs.spline(T)(tau)
+    elif bu.graph:
+        tau, x = bs.curve(T, fine)
+        d = bu.spline(T)(tau) - x
+    else:
+        raise ManifoldFold(f"{orbit} manifolds at M0 = {p.M0:.4g}, Omega0 = {p.Omega:g}: both "
+                           f"fold in phase before the section (their crossing times fall "
+                           f"somewhere along the start): no separation on it")
+
+    def listed(b):                               # sorted by phase where a graph
+        order = np.argsort(np.mod(b.tc, T)) if b.graph else np.arange(len(b.u))
+        return np.mod(b.tc, T)[order], b.x[order]
+
+    return Separation(orb, *listed(bu), *listed(bs), tau, d)
