@@ -107,8 +107,10 @@ def _release_data(seed, theta0_deg=60.0, window=25.0):
 
 
 def _fit_release(seed):
+    """One release, the static parameters known to 1e-4 (the prior over identify.REFINED)."""
     static = {k: TRUTH[k] for k in ("alpha", "beta", "gamma", "sigma", "bias")}
-    return identify.fit_releases([_release_data(seed)], static, np.diag([1e-4, 1e-4]) ** 2)
+    return identify.fit_releases([_release_data(seed)], static,
+                                 np.diag([1e-4] * len(identify.REFINED)) ** 2)
 
 
 def test_release_fit_recovers_kappa_xi_mu_within_its_uncertainty():

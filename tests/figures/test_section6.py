@@ -91,6 +91,54 @@ def test_fig23_in_well_backbone_starts_at_the_linear_frequency(built):
     assert (np.diff(b["x"].to_numpy()) < 0).all()       # softening: frequency falls with amplitude
 
 
+def _release_from_rest(theta0, al, be, ga, kappa):
+    """(half peak-to-peak amplitude, frequency, the other turning point) of
+    kappa theta'' = -M(theta) from rest at theta0 by solve_ivp (hand-typed moment): half a
+    period to the other turning point."""
+    from scipy.integrate import solve_ivp
+
+    def turn(t, y):
+        return y[1]
+    turn.terminal, turn.direction = True, 1.0       # omega back up through 0: the far turn
+    sol = solve_ivp(lambda t, y: (y[1], -M(y[0], al, be, ga) / kappa), (0.0, 200.0),
+                    (theta0, 0.0), events=turn, rtol=1e-11, atol=1e-12, first_step=1e-6)
+    t_half, th_far = sol.t_events[0][0], sol.y_events[0][0][0]
+    return abs(theta0 - th_far) / 2, math.pi / t_half, th_far
+
+
+@pytest.mark.parametrize("theta0", [0.75, 1.0, 1.15, 1.2, 1.6, 2.2, 3.0])
+def test_fig23_nominal_backbone_passes_through_releases_integrated_by_solve_ivp(built, theta0):
+    """Releases from rest between the right well and pi (in-well below the barrier, cross-well
+    above) by an independent integrator lie on the plotted nominal backbone."""
+    out, _, _ = built
+    _, t, _ = out["fig23"]
+    gamma = 0.015 * 9.81 * 0.1 / (40.0 * 0.1**2)
+    amp, freq, far = _release_from_rest(theta0, 1.0, 1.5, gamma, 1.0)
+    kind = "in-well" if far > 0 else "cross-well"         # in-well: it stays right of 0
+    b = t[t.series == f"backbone:nominal:{kind}"].sort_values("y")
+    # distance to the drawn polyline, in the axes' proportions (x over ~1, y over ~3.2)
+    P = np.c_[b["x"], b["y"] / 3.2]
+    q = np.array([freq, amp / 3.2])
+    a, d = P[:-1], np.diff(P, axis=0)
+    s = np.clip(np.einsum("ij,ij->i", q - a, d) / np.einsum("ij,ij->i", d, d), 0.0, 1.0)
+    dist = np.min(np.hypot(*(a + s[:, None] * d - q).T))
+    assert dist < 1e-3, (theta0, kind, dist)
+
+
+def test_fig23_backbones_are_dense_and_smooth(built):
+    """No corner: in the axes' proportions, consecutive segments of each plotted backbone turn
+    by a few degrees at most (the old 40-angle sampling turned 13 degrees at A ~ 0.45)."""
+    out, _, _ = built
+    _, t, _ = out["fig23"]
+    for series in ("backbone:fitted:in-well", "backbone:fitted:cross-well"):
+        b = t[t.series == series].sort_values("y")
+        dx, dy = np.diff(b["x"].to_numpy()) / 1.0, np.diff(b["y"].to_numpy()) / 3.2
+        heading = np.degrees(np.arctan2(dy, dx))
+        turn = np.abs((np.diff(heading) + 180) % 360 - 180)
+        assert turn.max() < 6.0, (series, turn.max())
+        assert np.hypot(dx, dy).max() < 0.05, series
+
+
 def test_fig24_jump_points_follow_the_papers_text(built):
     out, processed, _ = built
     _, t, files = out["fig24"]

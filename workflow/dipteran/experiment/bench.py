@@ -145,11 +145,12 @@ def _nearest_stable(theory: pd.DataFrame, Omega, amplitude):
     return np.array(out)
 
 
-def fit(processed: dict, cfg: dict, out: dict):
-    """Fit, theory and residual statistics from the processed tables; writes out['fit'],
-    out['theory'], out['predictions'] and out['residuals']."""
+def fit_parameters(processed: dict, cfg: dict):
+    """(meta, static table, static fit, releases, release fit) of the processed tables: the
+    static curve, then the releases with the static fit as the prior of the static parameters
+    they refine (identify.REFINED, covariance from identify.static_covariance)."""
     meta = json.loads(Path(processed["meta"]).read_text())
-    nom, geo = meta["nominal"], meta["geometry"]
+    nom = meta["nominal"]
     st = pd.read_csv(processed["static"])
     fs = identify.fit_static(st["theta"], st["moment"], st["u_moment"], st["u_theta"],
                              st["direction"], nom["alpha"], nom["beta"], nom["gamma"],
@@ -159,10 +160,17 @@ def fit(processed: dict, cfg: dict, out: dict):
     fd = identify.fit_releases(rels, fs.values, identify.static_covariance(fs),
                                kappa0=nom["kappa"],
                                n_boot=cfg["release_bootstrap"], seed=cfg["seed"])
+    return meta, st, fs, rels, fd
+
+
+def fit(processed: dict, cfg: dict, out: dict):
+    """Fit, theory and residual statistics from the processed tables; writes out['fit'],
+    out['theory'], out['predictions'] and out['residuals']."""
+    meta, st, fs, rels, fd = fit_parameters(processed, cfg)
+    nom = meta["nominal"]
     truth = meta["truth"] or {}
     table = pd.concat([fs.table("static", truth), fd.table("releases", truth)], ignore_index=True)
-    values = {**fs.values, **fd.values}
-    values.update({n: float(fd.result.params[n].value) for n in identify.REFINED})
+    values = {**fs.values, **fd.values}       # the static parameters as the releases refined them
     p = fitted_params(values)
     sw = pd.read_csv(processed["sweeps"])
     M0 = float(sw["M0"].iloc[0]) / values["sigma"]
@@ -181,15 +189,12 @@ def fit(processed: dict, cfg: dict, out: dict):
     preds = [pd.DataFrame({"data_set": "static", "key": st["file"], "x": st["theta"],
                            "observed": st["moment"], "predicted": pred_static,
                            "nominal": nominal_static})]
-    bias = values["bias"] / values["sigma"]
+    fp = fd.result.params.valuesdict()
     for i, (r, name) in enumerate(zip(rels, pd.read_csv(processed["release_info"])["release"])):
-        fp = fd.result.params
-        model = identify.release_model(
-            p, bias, values["mu"], r.theta_hold + fp[f"dth_{i}"].value - values["delta_cam"],
-            r.T - fp[f"tau_{i}"].value) + values["delta_cam"] + fp[f"drift_{i}"].value * r.T
+        model = identify.release_prediction(fp, r, i)
         stats.append({"data_set": f"release {name}", "model": "fitted",
                       **identify.statistics(r.theta, model, np.full(r.T.size, r.noise),
-                                            len(fd.values) / len(rels) + 1)})
+                                            fd.result.nvarys / len(rels))})
         preds.append(pd.DataFrame({"data_set": "release", "key": name, "x": r.T,
                                    "observed": r.theta, "predicted": model, "nominal": np.nan}))
     for direction in sorted(sw["direction"].unique()):

@@ -15,10 +15,16 @@ from the sidecar's a < b.  Each reading is weighted by sqrt(u_M^2 + (K u_theta)^
 Free releases: kappa, xi and the friction mu (units of system (10)), the camera's zero
 offset, and per release a release-time, an initial-angle and a zero-drift correction (the
 hold is fitted with the swing; the drift that processing removed from the rest at the end is
-refined, or found when the record does not end at rest); gamma and the bias are the static fit's,
-alpha and beta are refined with the static fit as a Gaussian prior (so its uncertainty
-propagates).  The model is integrated by the kernels (dipteran.simulate) half-swing by
-half-swing: between turning points sgn(omega) is constant, so the Coulomb moment and the bias
+refined, or found when the record does not end at rest).  Every static parameter the release
+model depends on (REFINED: alpha, beta, sigma -- hence gamma = gamma_g / sigma -- and the
+bias) is refined with the static fit as a Gaussian prior, so that the static fit's
+uncertainty propagates.  Holding the bias at the static value instead biased the release fit:
+the static curve knows the bias to ~30 % only, and a bias error shifts the rest angles of
+both wells alike, which the fit blamed mostly on delta_cam (over 20 synthetic data sets its
+error was 13 of its sigmas rms, and the 68 % intervals of kappa, xi, mu, delta_cam covered
+the truth 19 % of the time; experiment.coverage reproduces this).  The model is integrated
+by the kernels (dipteran.simulate) half-swing by half-swing: between turning points
+sgn(omega) is constant, so the Coulomb moment and the bias
 are one constant moment C = bias - mu sgn(omega), which is the kernel's forcing
 M0 sin(Omega T + phi) with Omega -> 0 and phi = +-pi/2.  At a turning point where
 |M_s - bias| <= mu the wings stick.  kappa is identified in the nominal time unit.
@@ -27,7 +33,8 @@ Uncertainty: standard errors from the covariance (lmfit; static readings carry t
 uncertainty, so the static covariance is not rescaled; the release residuals' sigma is
 estimated, so theirs is, and inflated by the AR(1) factor of their lag-1 autocorrelation:
 `_ar1_inflation`) and from a bootstrap of n_boot refits (static: readings resampled;
-releases: each release's residuals resampled onto its fitted curve).
+releases: each release's residuals resampled onto its fitted curve, and the prior's centre
+drawn from the static fit's distribution).
 """
 from __future__ import annotations
 
@@ -45,8 +52,10 @@ from dipteran.statics.landscape import moment, stiffness
 OMEGA_CONSTANT = 1e-12
 STATIC_NAMES = ("alpha", "beta", "gamma", "sigma", "delta", "bias", "mu_s")
 DYNAMIC_NAMES = ("kappa", "xi", "mu", "delta_cam")
-#: the static fit's parameters that the release fit refines (with the static fit as prior)
-REFINED = ("alpha", "beta")
+#: the static fit's parameters that the release fit refines, with the static fit as a Gaussian
+#: prior (their covariance: `static_covariance`): every one the release model depends on --
+#: alpha, beta, gamma = gamma_g / sigma and the bias (bias / sigma in the release equation)
+REFINED = ("alpha", "beta", "sigma", "bias")
 
 
 @dataclass
@@ -168,10 +177,25 @@ class ReleaseData:
     noise: float
 
 
-def _dynamic_params(releases, static, kappa0, xi0, mu0):
+def release_prediction(v: dict, r: ReleaseData, i: int) -> np.ndarray:
+    """What the camera sees of release i at the release fit's values v (lmfit valuesdict):
+    the kernels' release_model at alpha, beta, gamma, kappa, xi, the bias bias / sigma and
+    the friction mu, from the held angle theta_hold + dth_i, seen through the camera's zero
+    offset delta_cam and the residual drift drift_i, released at T = tau_i."""
+    p = Params(alpha=v["alpha"], beta=v["beta"], gamma=v["gamma"], kappa=v["kappa"], xi=v["xi"])
+    return release_model(p, v["bias"] / v["sigma"], v["mu"],
+                         r.theta_hold + v[f"dth_{i}"] - v["delta_cam"], r.T - v[f"tau_{i}"]) \
+        + v["delta_cam"] + v[f"drift_{i}"] * r.T
+
+
+def _dynamic_params(releases, static, refined, kappa0, xi0, mu0):
     ps = lmfit.Parameters()
-    ps.add("alpha", static["alpha"], min=0.05, max=50.0)
-    ps.add("beta", static["beta"], min=0.05, max=50.0)
+    ps.add("alpha", static["alpha"], min=0.05, max=50.0, vary="alpha" in refined)
+    ps.add("beta", static["beta"], min=0.05, max=50.0, vary="beta" in refined)
+    ps.add("sigma", static["sigma"], min=0.1, max=10.0, vary="sigma" in refined)
+    ps.add("bias", static["bias"], min=-1.0, max=1.0, vary="bias" in refined)
+    ps.add("gamma_g", static["gamma"] * static["sigma"], vary=False)   # m g d, weighed
+    ps.add("gamma", expr="gamma_g / sigma")
     ps.add("kappa", kappa0, min=0.05, max=20.0)
     ps.add("xi", xi0, min=0.0, max=1.0)
     ps.add("mu", mu0, min=0.0, max=0.5)
@@ -184,53 +208,59 @@ def _dynamic_params(releases, static, kappa0, xi0, mu0):
 
 
 def fit_releases(releases: list[ReleaseData], static: dict, prior_cov, kappa0=1.0, xi0=0.01,
-                 mu0=0.001, n_boot: int = 0, seed: int = 0) -> Fit:
-    """Fit kappa, xi, mu (and the camera offset, release times) to the releases.  alpha and
-    beta vary too, held to the static fit by a Gaussian prior (its 2 x 2 covariance
-    prior_cov), so that their uncertainty reaches kappa, xi and mu; gamma and the bias are
-    the static fit's."""
-    base = Params(alpha=static["alpha"], beta=static["beta"], gamma=static["gamma"])
-    bias = static["bias"] / static["sigma"]
-    whiten = np.linalg.inv(np.linalg.cholesky(np.asarray(prior_cov, float)))
-    centre = np.array([static["alpha"], static["beta"]])
+                 mu0=0.001, n_boot: int = 0, seed: int = 0, refined=REFINED) -> Fit:
+    """Fit kappa, xi, mu (and the camera offset, release times) to the releases.  The static
+    parameters `refined` (default REFINED: all that the release model depends on) vary too,
+    held to the static fit by a Gaussian prior (their covariance prior_cov, in the order of
+    `refined`), so that the static fit's uncertainty reaches kappa, xi, mu and delta_cam;
+    the static parameters not refined are held at the static fit's values.  The fit reports
+    DYNAMIC_NAMES and the refined static parameters (gamma with sigma)."""
+    refined = tuple(refined)
+    cov = np.atleast_2d(np.asarray(prior_cov, float))
+    if cov.shape != (len(refined),) * 2 or set(refined) - set(REFINED):
+        raise ValueError(f"fit_releases: prior_cov must be the {len(refined)} x {len(refined)} "
+                         f"covariance of refined = {refined} (any of {REFINED}), "
+                         f"got shape {cov.shape}")
+    whiten = np.linalg.inv(np.linalg.cholesky(cov))
+    centre = np.array([static[n] for n in refined])
 
-    def model(v, r: ReleaseData, i):
-        p = base.replace(alpha=v["alpha"], beta=v["beta"], kappa=v["kappa"], xi=v["xi"])
-        return release_model(p, bias, v["mu"], r.theta_hold + v[f"dth_{i}"] - v["delta_cam"],
-                             r.T - v[f"tau_{i}"]) + v["delta_cam"] + v[f"drift_{i}"] * r.T
-
-    def run(rels, start):
+    def run(rels, start, prior_centre):
         def resid(ps):
             v = ps.valuesdict()
-            prior = whiten @ (np.array([v["alpha"], v["beta"]]) - centre)
-            return np.concatenate([(r.theta - model(v, r, i)) / r.noise
+            prior = whiten @ (np.array([v[n] for n in refined]) - prior_centre)
+            return np.concatenate([(r.theta - release_prediction(v, r, i)) / r.noise
                                    for i, r in enumerate(rels)] + [prior])
         return lmfit.minimize(resid, start, method="leastsq", scale_covar=True,
                               epsfcn=1e-10)
 
-    start = _dynamic_params(releases, static, kappa0, xi0, mu0)
+    start = _dynamic_params(releases, static, refined, kappa0, xi0, mu0)
     v0 = start.valuesdict()
     for i, r in enumerate(releases):          # the release times: a grid search first
         taus = np.linspace(-1.5, 1.5, 31)
-        cost = [np.sum((r.theta - model({**v0, f"tau_{i}": tau}, r, i)) ** 2) for tau in taus]
+        cost = [np.sum((r.theta - release_prediction({**v0, f"tau_{i}": tau}, r, i)) ** 2)
+                for tau in taus]
         start[f"tau_{i}"].value = float(taus[int(np.argmin(cost))])
-    res = run(releases, start)
+    res = run(releases, start, centre)
     inflate = _ar1_inflation(res.residual, [r.T.size for r in releases])
     for n in res.params:
         if res.params[n].stderr is not None:
             res.params[n].stderr *= inflate
+    names = DYNAMIC_NAMES + refined + (("gamma",) if "sigma" in refined else ())
     boot = {}
     if n_boot:
+        # residuals resampled onto each fitted curve, and the prior's centre drawn from the
+        # static fit's distribution (the static readings are a measurement too)
         rng = np.random.default_rng(seed)
         v = res.params.valuesdict()
-        fitted = [model(v, r, i) for i, r in enumerate(releases)]
+        fitted = [release_prediction(v, r, i) for i, r in enumerate(releases)]
         draws = []
         for _ in range(n_boot):
             new = [ReleaseData(r.T, f + rng.choice(r.theta - f, r.T.size), r.theta_hold, r.noise)
                    for r, f in zip(releases, fitted)]
-            draws.append([run(new, res.params).params[n].value for n in DYNAMIC_NAMES])
-        boot = dict(zip(DYNAMIC_NAMES, np.std(draws, axis=0, ddof=1)))
-    return _fit(res, DYNAMIC_NAMES, boot)
+            fit = run(new, res.params, rng.multivariate_normal(centre, cov))
+            draws.append([fit.params[n].value for n in names])
+        boot = dict(zip(names, np.std(draws, axis=0, ddof=1)))
+    return _fit(res, names, boot)
 
 
 def _ar1_inflation(residual, sizes) -> float:

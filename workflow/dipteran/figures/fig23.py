@@ -1,9 +1,9 @@
 """Fig. 23(b): free releases from rest.  (a) per-cycle amplitude against frequency of every
 release (processing: turning points, in-well and cross-well cycles) over the exact
-conservative backbone of the nominal and the fitted model (dipteran.period, in-well around
-the right well and cross-well); (b, c) time histories of releases against the fitted model
-from the same release (the kernels, with Coulomb friction half-swing by half-swing).  The
-photograph of Fig. 23(a) cannot be reproduced."""
+conservative backbone of the nominal and the fitted model (exact orbits, in-well around the
+right well and cross-well, dense in energy); (b, c) time histories of releases against the
+fitted model from the same release (the kernels, with Coulomb friction half-swing by
+half-swing).  The photograph of Fig. 23(a) cannot be reproduced."""
 import json
 from pathlib import Path
 
@@ -13,7 +13,7 @@ import pandas as pd
 
 from dipteran.core.params import Params
 from dipteran.figures.fig22 import fitted_values, label
-from dipteran.free.conservative import period
+from dipteran.free.conservative import orbit, saddles, separatrix_energies
 from dipteran.pipeline import plotting
 from dipteran.pipeline.figure_checks import INTENDED
 from dipteran.statics.landscape import equilibria, potential
@@ -21,18 +21,41 @@ from dipteran.statics.landscape import equilibria, potential
 SECTION = "Section 6: experimental validation"
 
 
-def backbone(p: Params, n: int):
-    """(amplitude, frequency, kind) of free orbits released from rest at theta0 between the
-    right well's center and pi (in-well below the barrier level at 0, cross-well above)."""
-    center = max(e.theta for e in equilibria(p) if e.kind == "center")
-    barrier = float(potential(0.0, p))
-    th = np.linspace(center, np.pi, n + 2)[1:-1]
-    rows = []
-    for t0 in th:
-        if abs(float(potential(t0, p)) - barrier) < 1e-4:
-            continue                      # too near the separatrix: the period diverges
-        orb = period(p, float(t0))
-        rows.append((orb.amplitude, orb.frequency, orb.kind))
+#: energies near a separatrix end of a branch: relative distances CLOSEST ... 0.1 from it,
+#: PER_DECADE per decade (the period grows as -log of the distance: a smooth curve needs them)
+CLOSEST, PER_DECADE = 1e-7, 4
+
+
+def _fractions(n: int, well: bool) -> np.ndarray:
+    """Fractions of a branch's energy band: n evenly spread (in amplitude, energy ~ amplitude^2,
+    from the bottom of a `well`), and logarithmic clusters at each separatrix end (the top;
+    the bottom too unless `well`)."""
+    decades = round(-np.log10(CLOSEST)) - 1
+    ends = np.logspace(np.log10(CLOSEST), -1, PER_DECADE * decades + 1)
+    even = np.linspace(0, 1, n + 2)[1:-1]
+    t = np.r_[even ** 2 if well else even, 1 - ends, [] if well else ends]
+    return np.unique(t)
+
+
+def backbone(p: Params, n: int) -> pd.DataFrame:
+    """(amplitude, frequency, kind) of the exact free orbits (dipteran.free.conservative.orbit)
+    of the right well: in-well from its small-amplitude limit sqrt(K/kappa) up to the barrier,
+    cross-well from the barrier up to the next separatrix level (releases from rest between the
+    right well and pi); energies `_fractions` of each band, dense where the period diverges."""
+    centre = max((e for e in equilibria(p) if e.kind == "center"), key=lambda e: e.theta)
+    levels = separatrix_energies(p)
+    E_c = float(potential(centre.theta, p))
+    barrier = min(L for L in levels if L > E_c)
+    saddle = min(saddles(p), key=lambda s: abs(s.energy - barrier)).theta
+    rows = [(0.0, float(np.sqrt(centre.stiffness / p.kappa)), "in-well")]
+    bands = [(centre.theta, E_c, barrier, True)]
+    above = [L for L in levels if L > barrier]
+    if above:
+        bands.append((saddle, barrier, above[0], False))
+    for theta0, lo, hi, well in bands:
+        for t in _fractions(n, well):
+            orb = orbit(p, theta0, float(np.sqrt(2 * t * (hi - lo) / p.kappa)))
+            rows.append((orb.amplitude, orb.frequency, orb.kind))
     return pd.DataFrame(rows, columns=["amplitude", "frequency", "kind"])
 
 
@@ -41,12 +64,13 @@ def run(cfg: dict, out: dict):
     meta = json.loads(Path(inp["meta"]).read_text())
     cyc, pred = pd.read_csv(inp["cycles"]), pd.read_csv(inp["predictions"])
     fit = pd.read_csv(inp["fit"])
-    vs, vd = fitted_values(fit, "static"), fitted_values(fit, "releases")
+    # the static parameters as the release fit refined them (it reports them beside kappa)
+    v = {**fitted_values(fit, "static"), **fitted_values(fit, "releases")}
     nom = meta["nominal"]
     models = {"nominal": Params(alpha=nom["alpha"], beta=nom["beta"], gamma=nom["gamma"],
                                 kappa=nom["kappa"]),
-              "fitted": Params(alpha=vs["alpha"], beta=vs["beta"], gamma=vs["gamma"],
-                               kappa=vd["kappa"])}
+              "fitted": Params(alpha=v["alpha"], beta=v["beta"], gamma=v["gamma"],
+                               kappa=v["kappa"])}
     frames = []
     releases = list(dict.fromkeys(cyc["release"]))
     shown = releases[:cfg["histories"]]
