@@ -80,14 +80,9 @@ for n, v in fd.values.items():
     print(f"{n:9s} {v: .5f}  +- {fd.stderr[n]:.5f}")
 
 # %%
-p = bench.fitted_params({**fs.values, **fd.values,
-                         **{n: fd.result.params[n].value for n in identify.REFINED}})
 fig, ax = plt.subplots()
 r = rels[0]
-model = identify.release_model(p, fs.values["bias"] / fs.values["sigma"], fd.values["mu"],
-                               r.theta_hold + fd.result.params["dth_0"].value - fd.values["delta_cam"],
-                               r.T - fd.result.params["tau_0"].value) + fd.values["delta_cam"] \
-    + fd.result.params["drift_0"].value * r.T
+model = identify.release_prediction(fd.result.params.valuesdict(), r, 0)   # the fit's own model
 ax.plot(r.T, r.theta, ".", ms=2, label=names[0])
 ax.plot(r.T, model, label="fitted model")
 ax.set(xlabel="T", ylabel="theta (rad)")
