@@ -5,7 +5,8 @@ free separatrix integrated from its symmetric point), at Omega0 = 1 and at the s
 (0.4 - 0.7) that need multiple shooting of the saddle orbit; the saddle orbit against single
 shooting (forced.shooting) and its small multiplier against Liouville's formula; the located
 M0 against a brute-force scan of the separation; a manifold folded in phase measured along its
-trace, one folded back refused with a reason; bad input; and
+trace, one folded back before every section refused with a reason; the tangency the same on
+every section; bad input; and
 the ext_tangency figure's table against its caption."""
 import numpy as np
 import pytest
@@ -13,7 +14,8 @@ from scipy.integrate import simpson
 
 import dipteran as D
 from chaos.melnikov_oracle import melnikov_ratio
-from dipteran.chaos.manifolds import ManifoldFold, _branch, geometry, saddle_orbit, separation
+from dipteran.chaos.manifolds import (ManifoldFold, SaddleLost, _branch, geometry, saddle_orbit,
+                                      separation)
 from dipteran.core.numeric import evaluate
 from dipteran.forced.shooting import periodic_orbit
 from dipteran.chaos.melnikov_exact import melnikov_threshold
@@ -99,12 +101,14 @@ def test_tangency_over_melnikov_tends_to_one_at_small_omega(orbit):
 
 
 @pytest.mark.parametrize("orbit, xi, Om", [("homoclinic", 0.05, 0.5), ("heteroclinic", 0.05, 0.4),
-                                           ("heteroclinic", 0.05, 1.6), ("heteroclinic", 0.1, 1.2)])
+                                           ("heteroclinic", 0.05, 1.6), ("heteroclinic", 0.1, 1.2),
+                                           ("heteroclinic", 0.05, 2.0)])
 def test_tangency_is_the_first_sign_change_of_a_brute_force_scan(orbit, xi, Om):
     # oracle: the separation g(M0) = max d on a grid from 0.1 to 1.05 x the located M0 (each
     # orbit continued afresh from the linear response): negative below, positive above; at
     # (heteroclinic, 1.6) the tangency lies 21 % below Melnikov's first-order value; at
-    # (heteroclinic, 0.1, 1.2) W^u folds in phase below the tangency
+    # (heteroclinic, 0.1, 1.2) W^u folds in phase below the tangency; at (heteroclinic, 2.0)
+    # the first-order forcing integral nearly vanishes and the tangency is 0.07 x xi R
     p = PROTO.replace(xi=xi)
     tg = D.tangency(p, Om, orbit)
     grid = np.concatenate([np.linspace(0.1, 0.95, 8), [0.999, 1.001, 1.02, 1.05]])
@@ -113,20 +117,37 @@ def test_tangency_is_the_first_sign_change_of_a_brute_force_scan(orbit, xi, Om):
     assert np.all(np.diff(g) > 0), g                    # one crossing: no earlier tangency
 
 
-def test_tangency_refuses_with_its_reason_where_a_manifold_folds_back_before_the_section():
+def test_tangency_refuses_with_its_reason_where_a_manifold_folds_back_before_every_section():
     # at Omega0 = 1.7, xi = 0.1 the homoclinic W^u folds back before theta = theta_3 (a start
     # point's first crossing jumps: its trajectory grazes the section) from M0 ~ 0.51, before
-    # the manifolds touch: an error, never a value
+    # the manifolds touch; the section 0.6 theta_3 nearer the saddle still serves.  At
+    # Omega0 = 1.8 both fail: an error, never a value
     p = PROTO.replace(xi=0.1)
-    with pytest.raises(ManifoldFold, match="fold"):
-        D.tangency(p, 1.7, "homoclinic")
     assert separation(p.replace(M0=0.5, Omega=1.7), "homoclinic").max_d < 0
     with pytest.raises(ManifoldFold, match="jumps"):
         separation(p.replace(M0=0.55, Omega=1.7), "homoclinic")
+    tg = D.tangency(p, 1.7, "homoclinic")
+    assert tg.section == 0.6 and abs(tg.M0 / (0.1 * D.melnikov_threshold(p, 1.7)) - 1) < 0.05
+    with pytest.raises(ManifoldFold, match="every section"):
+        D.tangency(p, 1.8, "homoclinic")
     for orbit in ("homoclinic", "heteroclinic"):     # at Omega0 = 2 and the Melnikov amplitude
         q = p.replace(Omega=2.0, M0=0.1 * D.melnikov_threshold(p, 2.0, orbit))
-        with pytest.raises(RuntimeError, match="not a saddle"):
+        with pytest.raises(SaddleLost, match="not a saddle"):
             saddle_orbit(q, geometry(q, orbit))
+
+
+@pytest.mark.parametrize("orbit, Om, others", [("homoclinic", 1.6, (0.6,)),
+                                               ("heteroclinic", 1.2, (0.7, 0.35))])
+def test_the_tangency_does_not_depend_on_the_section(orbit, Om, others):
+    # oracle: the separation measured on other sections (nearer the departing saddle) changes
+    # sign at the M0 located on the first, to 1e-5
+    p = PROTO.replace(xi=0.1)
+    tg = D.tangency(p, Om, orbit)
+    assert tg.section == 1.0
+    for section in others:
+        g = [separation(p.replace(M0=f * tg.M0, Omega=Om), orbit, section=section).max_d
+             for f in (1 - 1e-5, 1 + 1e-5)]
+        assert g[0] < 0 < g[1], (section, g)
 
 
 def test_a_manifold_folded_in_phase_is_measured_along_its_trace_and_melnikov_still_holds():

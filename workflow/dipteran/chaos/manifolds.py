@@ -21,10 +21,12 @@ is the separation of the manifolds on L: to first order in (xi, M0) a positive m
 Melnikov function M(tau) (Guckenheimer & Holmes 1983, Sec. 4.5).  Damping alone gives d < 0
 (W^u inside W^s); the manifolds touch where max_tau d = 0 and intersect transversally above.
 
-Sections, both crossed where |omega| is large (so the forcing's wiggles cannot fake a crossing):
+Sections, crossed where |omega| is large (so the forcing's wiggles cannot fake a crossing):
 homoclinic (right loop, theta > 0): L = {theta = theta_3, omega > 0}, the top of the loop
 (W^u: first rising crossing forward; W^s: first falling crossing backward, past the turning
 point).  Heteroclinic (upper connection -pi -> pi, omega > 0): L = {theta = 0}.  x = omega.
+Further sections nearer the departing saddle (SECTIONS) serve where the unstable manifold
+folds back before the first one.
 Under strong forcing a manifold folds in phase before L (its crossing time falls somewhere
 as t0 rises): x(tau) is then multi-valued, and d is measured along that manifold against the
 other one, which must still be a function of the phase.  Where both fold, or a manifold's
@@ -70,20 +72,38 @@ class ManifoldFold(RuntimeError):
     the section is not defined."""
 
 
+#: the sections, as fractions f of the way from the departing saddle (theta = 0; -pi) to the
+#: first section's theta (theta_3; 0): theta = theta_d + f (theta_1st - theta_d).  The first
+#: crosses the separatrix where |omega| is largest; the others, nearer the departing saddle,
+#: are met before the unstable manifold folds back under strong forcing (`chaos.tangency`
+#: tries them in turn; the tangency does not depend on the section)
+SECTIONS = {"homoclinic": (1.0, 0.6), "heteroclinic": (1.0, 0.7, 0.35)}
+
+
+class SaddleLost(RuntimeError):
+    """No saddle periodic orbit here: multiple shooting does not converge from the continued
+    guess, or the orbit found is no saddle (complex or negative multipliers): the forcing is
+    too strong for the saddle to survive as such."""
+
+
 @dataclass(frozen=True)
 class Geometry:
     """Where an orbit type lives at p: the saddle angle, the section, what is measured."""
 
     orbit: str
     saddle: float          # theta of the saddle equilibrium of (11)
-    center: float          # theta_3 (homoclinic) or 0 (heteroclinic): the first section
+    center: float          # theta of the section: theta_3 (homoclinic) or 0 (heteroclinic) first
     shift: float           # W^u starts at the saddle shifted by this (-2 pi: from -pi)
+    section: float = 1.0   # its fraction f of SECTIONS
 
 
-def geometry(p: Params, orbit: str) -> Geometry:
-    """The saddle and section of `orbit` at p; ValueError where that orbit does not exist."""
+def geometry(p: Params, orbit: str, section: float = 1.0) -> Geometry:
+    """The saddle and the section (fraction `section` of SECTIONS) of `orbit` at p;
+    ValueError where that orbit does not exist."""
     if orbit not in ORBITS:
         raise ValueError(f"orbit = {orbit!r}: must be one of {ORBITS}")
+    if section not in SECTIONS[orbit]:
+        raise ValueError(f"section = {section!r}: must be one of {SECTIONS[orbit]} ({orbit})")
     eq = {e.label: e for e in equilibria(p.replace(xi=0.0, M0=0.0))}
     if orbit == "homoclinic":
         if "theta3" not in eq or eq["theta1"].kind != "saddle":
@@ -91,12 +111,12 @@ def geometry(p: Params, orbit: str) -> Geometry:
                              f"theta_3,4 (region IV); at alpha = {p.alpha}, beta = {p.beta}, "
                              f"gamma = {p.gamma} the equilibria are "
                              f"{[(e.label, e.kind) for e in eq.values()]}")
-        return Geometry(orbit, 0.0, eq["theta3"].theta, 0.0)
+        return Geometry(orbit, 0.0, section * eq["theta3"].theta, 0.0, section)
     if eq["theta2"].kind != "saddle":
         raise ValueError(f"orbit = 'heteroclinic': needs the saddles theta = +-pi; at alpha = "
                          f"{p.alpha}, beta = {p.beta}, gamma = {p.gamma} theta = pi is a "
                          f"{eq['theta2'].kind}")
-    return Geometry(orbit, np.pi, 0.0, -2 * np.pi)
+    return Geometry(orbit, np.pi, -np.pi + section * np.pi, -2 * np.pi, section)
 
 
 @dataclass(frozen=True)
@@ -243,7 +263,7 @@ def _shoot(p: Params, nodes) -> SaddleOrbit:
         y, F, J = y + lam * dy, F_new, J_new
         if np.abs(F).max() < SADDLE_TOL:
             return _floquet(p, times, y, J, float(np.abs(F).max()), it)
-    raise RuntimeError(f"saddle orbit: multiple shooting ({n} segments) did not converge at "
+    raise SaddleLost(f"saddle orbit: multiple shooting ({n} segments) did not converge at "
                        f"{p}: matching error {np.abs(F).max():.3g} after {SADDLE_ITER} "
                        f"Newton steps")
 
@@ -263,7 +283,7 @@ def _power(mats, order, start):
             v = w / gs[k]
         if abs(abs(v @ v_first) - 1) < 1e-14:
             return vs, gs, float(np.sign(v @ v_first))
-    raise RuntimeError("saddle orbit: the Floquet vectors do not converge (complex "
+    raise SaddleLost("saddle orbit: the Floquet vectors do not converge (complex "
                        "multipliers, or two of nearly equal size: the orbit is not a saddle)")
 
 
@@ -279,7 +299,7 @@ def _floquet(p, times, nodes, J, residual, iterations) -> SaddleOrbit:
     vs *= np.sign(vs[0, 0])
     log_mu_u, log_mu_s = np.sum(np.log(gu)), -np.sum(np.log(gb))
     if sign_u < 0 or sign_s < 0 or not log_mu_u > 0 > log_mu_s:
-        raise RuntimeError(f"saddle orbit: multipliers {sign_u * np.exp(log_mu_u):.4g}, "
+        raise SaddleLost(f"saddle orbit: multipliers {sign_u * np.exp(log_mu_u):.4g}, "
                            f"{sign_s * np.exp(log_mu_s):.4g}: need mu_u > 1 > mu_s > 0")
     return SaddleOrbit(p, times, nodes, J, vu, gu, vs, gb, residual, iterations)
 
@@ -400,15 +420,16 @@ def _branch(orb: SaddleOrbit, geo, stable, s0, points) -> Branch:
 
 
 def separation(p: Params, orbit: str = "homoclinic", s0: float = 1e-7, points: int = 64,
-               fine: int = 4096, guess: SaddleOrbit | None = None) -> Separation:
+               fine: int = 4096, guess: SaddleOrbit | None = None,
+               section: float = 1.0) -> Separation:
     """The manifolds of the saddle orbit at p (its M0, Omega, xi) on the section of `orbit`,
     and their separation d on `fine` points: d(tau) = x_u - x_s on equal phases (periodic
     cubic splines through each) where both are functions of the phase; where one manifold
     folds in phase, d = x - (the other's x at the same phase) along it, at `fine` equal steps
     of its start parameter (`Branch.curve`): it crosses the other iff d > 0 somewhere.
     ManifoldFold where both fold.  guess: the saddle orbit at another M0 (default: continued
-    from the linearisation)."""
-    geo = geometry(p, orbit)
+    from the linearisation); section: which of SECTIONS[orbit]."""
+    geo = geometry(p, orbit, section)
     if p.M0 <= 0:
         raise ValueError(f"p.M0 = {p.M0}: must be > 0 (the saddle orbit needs forcing)")
     orb = saddle_orbit(p, geo, guess)
