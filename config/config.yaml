@@ -265,9 +265,9 @@ figures:
       homoclinic: [0.1, 0.05, 0.02, 0.01, 0.005]
       heteroclinic: [0.1, 0.05, 0.02, 0.01, 0.005]
     Omega_curve: {min: 0.4, max: 2.0, n: 33}   # (d): Melnikov curves xi R(Omega0)
-    Omega_points:      # (d): tangencies (above these the manifolds fold before the section)
-      homoclinic: [0.4, 0.5, 0.6, 0.8, 1.0, 1.2, 1.4, 1.6]
-      heteroclinic: [0.4, 0.5, 0.6, 0.8, 1.0, 1.2]
+    Omega_points:      # (d): tangencies (above these the manifolds fold before every section)
+      homoclinic: [0.4, 0.6, 0.8, 1.0, 1.2, 1.4, 1.6, 1.7]
+      heteroclinic: [0.4, 0.6, 0.8, 1.0, 1.2, 1.3, 1.4, 1.5]
   ext_lyapunov_map:    # largest Lyapunov exponent over (Omega0, M0), chunk job + gather (rules/chaos.smk)
     model: {alpha: 1.0, beta: 1.5, gamma: 0.0, kappa: 1.0, xi: 0.1}
     fidelity: default  # or publication

@@ -1247,8 +1247,10 @@ CHECKS["ext_tangency"] = {
     "0.3": (lambda: [abs(v) for o, v in ext_tangency_offsets("heteroclinic").items() if o <= 1],
             "<="),
     "2.9": (lambda: -ext_tangency_offsets("heteroclinic")[1.2], "="),
+    "18": (lambda: -ext_tangency_offsets("heteroclinic")[1.5], "="),
     "2.5": (lambda: -ext_tangency_offsets("homoclinic")[0.4], "="),
     "0.8": (lambda: ext_tangency_offsets("homoclinic")[1.6], "="),
+    "2.8": (lambda: ext_tangency_offsets("homoclinic")[1.7], "="),
 }
 
 

@@ -187,10 +187,13 @@ def test_ext_tangency_table_shows_the_ratio_trend_and_tangencies_on_the_melnikov
         r = table[(table.panel == "c") & (table.series == f"ratio:{orbit}")].sort_values("x")
         dev = np.abs(r.y.to_numpy() - 1)
         assert len(r) >= 3 and dev[0] < dev[-1] and dev[0] < 1e-4    # smallest xi first
-        tg = table[(table.panel == "d") & (table.series == f"tangency:{orbit}")]
+        tg = table[(table.panel == "d") & (table.series == f"tangency:{orbit}")].sort_values("x")
         mel = table[(table.panel == "d") & (table.series == f"melnikov:{orbit}")]
-        pred = np.interp(tg.x, mel.x, mel.y)
-        assert np.all(np.abs(tg.y / pred - 1) < 0.03)      # caption: the points sit on the curves
+        off = tg.y.to_numpy() / np.interp(tg.x, mel.x, mel.y) - 1
+        near = (tg.x <= 1.6).to_numpy() if orbit == "homoclinic" else (tg.x <= 1.2).to_numpy()
+        assert near.sum() >= 5 and np.all(np.abs(off[near]) < 0.03)   # caption: on the curves
+        assert np.all(np.diff(off[(tg.x >= 1).to_numpy()]) * (1 if orbit == "homoclinic" else -1)
+                      > 0)                    # caption: then above (below), ever more so
     # caption: the heteroclinic deviation falls roughly as xi^2, the homoclinic one is within its
     # error bar from xi = 0.02 down
     r = table[(table.panel == "c") & (table.series == "ratio:heteroclinic")]
