@@ -134,9 +134,10 @@ show_tables(("fig17", "fig19", "fig21", "ext_melnikov_exact"))
 # %% [markdown]
 # ## Is Melnikov right here? The first tangency of the saddle orbit's manifolds
 #
-# `D.tangency` grows the stable and unstable manifolds of the saddle's periodic orbit (shooting
-# on the stroboscopic map, Floquet eigenvectors) and finds the M0 where they first touch. Its
-# ratio to the first-order prediction xi R tends to 1 as xi -> 0.
+# `D.tangency` grows the stable and unstable manifolds of the saddle's periodic orbit (multiple
+# shooting of the orbit, Floquet vectors by power iteration through its segments, manifolds
+# started one distance from the orbit over a whole period) and finds the M0 where they first
+# touch. Its ratio to the first-order prediction xi R tends to 1 as xi -> 0.
 
 # %%
 rows = []
