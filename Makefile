@@ -16,7 +16,9 @@ UV_VER  := 0.13.14
 CORES   ?= all
 # extra Snakemake arguments for `make`, e.g. SNAKEFLAGS="--config experimental_dir=PATH"
 SNAKEFLAGS ?=
-PYTEST  := $(BIN)/python -m pytest -n 2 --dist loadfile -ra
+# two workers that steal tests from each other as they finish (balanced; a file's module
+# fixtures may then be built on both)
+PYTEST  := $(BIN)/python -m pytest -n 2 --dist worksteal -ra
 
 .PHONY: all env rebuild test test-fast test-cluster bench lab browser slurm clean-env
 all: rebuild
