@@ -21,7 +21,7 @@ import numpy as np
 import pandas as pd
 import yaml
 
-from dipteran.experiment import identify, processing, synthetic
+from dipteran.experiment import identify, processing, synthetic, units
 from dipteran.experiment.prototype import Prototype
 
 CONFIG = Path(__file__).resolve().parents[3] / "config" / "config.yaml"
@@ -39,18 +39,23 @@ def data_set(seed: int, cfg: dict, window: float, proto: Prototype = Prototype()
     """(static readings: theta, moment, u_moment, u_theta, direction, dimensionless;
     identify.ReleaseData per release) of one seed, generated in the order of synthetic.write."""
     rng = np.random.default_rng(seed)
-    unit, wn = proto.moment_unit(), proto.omega_n()
+    geo = proto.geometry()
+
+    def x(quantity, unit, values):               # the bench files' one conversion (units)
+        return units.to_dimensionless(quantity, np.asarray(values) * units.factor(quantity, unit),
+                                      geo)
+
     table, _ = synthetic.static_moment(proto, rng, np.array(cfg["static_angles_deg"], float))
-    static = {"theta": np.radians(table["angle_deg"].to_numpy()),
-              "moment": table["moment_Nmm"].to_numpy() * 1e-3 / unit,
-              "u_moment": table["u_moment_Nmm"].to_numpy() * 1e-3 / unit,
-              "u_theta": np.radians(table["u_angle_deg"].to_numpy()),
+    static = {"theta": x("angle", "deg", table["angle_deg"]),
+              "moment": x("moment", "N*mm", table["moment_Nmm"]),
+              "u_moment": x("moment", "N*mm", table["u_moment_Nmm"]),
+              "u_theta": x("angle", "deg", table["u_angle_deg"]),
               "direction": np.where(table["approach"] == "up", 1.0, -1.0)}
     releases = []
     for th0 in cfg["releases_deg"]:
         tab, _ = synthetic.free_release(proto, rng, th0, cfg["release_duration"])
-        r = processing.release(f"{th0}", tab["t_ms"].to_numpy() * 1e-3 * wn,
-                               np.radians(tab["theta_deg"].to_numpy()), synthetic.CAM_RES)
+        r = processing.release(f"{th0}", x("time", "ms", tab["t_ms"]),
+                               x("angle", "deg", tab["theta_deg"]), synthetic.CAM_RES)
         m = r.t - r.t_release <= window
         releases.append(identify.ReleaseData(r.t[m] - r.t_release, r.theta[m],
                                              r.theta_release, r.noise))
