@@ -7,7 +7,7 @@ import pandas as pd
 
 from dipteran.pipeline import plotting
 from dipteran.bifurcation.sets import bifurcation_sets
-from dipteran.bifurcation.regions import grid_labels
+from dipteran.bifurcation.regions import grid_axes, grid_labels
 from dipteran.figures.layout import parts
 
 SECTION = "Section 4: bifurcation"
@@ -15,9 +15,8 @@ SET_STYLE = {"B1": dict(color="k", linewidth=1.4), "B2": dict(color="C0", linewi
 
 
 def run(cfg: dict, out: dict):
-    a, b = parts.grid(cfg, "alpha"), parts.grid(cfg, "beta")
+    gammas, a, b = grid_axes(cfg)              # the axes the sweep labelled
     A, B = np.meshgrid(a, b)
-    gammas = cfg["gammas"]
     maps = grid_labels(pd.read_csv(cfg["inputs"]["grid"], keep_default_na=False), cfg)
     ncol = min(3, len(gammas))
     nrow = -(-len(gammas) // ncol)
