@@ -18,9 +18,12 @@ CORES   ?= all
 SNAKEFLAGS ?=
 # two workers that steal tests from each other as they finish (balanced; a file's module
 # fixtures may then be built on both)
-PYTEST  := $(BIN)/python -m pytest -n 2 --dist worksteal -ra
+# every test process starts with the machine pins (dipteran.pipeline.machine: the same bytes on
+# any CPU); PINNED runs a command that way
+PINNED  := $(BIN)/python -m dipteran.pipeline.machine
+PYTEST  := $(PINNED) $(BIN)/python -m pytest -n 2 --dist worksteal -ra
 
-.PHONY: all env rebuild test test-fast test-cluster bench lab browser slurm clean-env
+.PHONY: all env rebuild test test-fast test-cluster bench lab browser emulator slurm clean-env
 all: rebuild
 
 env: $(VENV)/.synced
@@ -45,13 +48,20 @@ browser:
 	    (apt-get update -qq && $(APT) chromium chromium-driver >/dev/null) || \
 	    echo "make browser: chromium could not be installed; the browser tests will skip"; }
 
+# qemu's user-mode emulator: the rebuild under other CPU models (tests/pipeline/test_machines.py)
+emulator:
+	@command -v qemu-x86_64 >/dev/null || \
+	  { command -v apt-get >/dev/null && [ "$$(id -u)" = 0 ] && \
+	    (apt-get update -qq && $(APT) qemu-user >/dev/null) || \
+	    echo "make emulator: qemu-user could not be installed; the emulated-CPU tests will skip"; }
+
 slurm:
 	@command -v slurmctld >/dev/null && command -v munged >/dev/null || \
 	  { command -v apt-get >/dev/null && [ "$$(id -u)" = 0 ] && \
 	    (apt-get update -qq && $(APT) slurm-wlm munge >/dev/null) || \
 	    echo "make slurm: Slurm could not be installed; the cluster tests will skip"; }
 
-test: env browser
+test: env browser emulator
 	$(PYTEST) -m "not cluster"
 
 test-fast: env
@@ -67,7 +77,7 @@ lab: env
 	$(BIN)/jupyter lab --ServerApp.root_dir=notebooks $$([ "$$(id -u)" = 0 ] && echo --allow-root) $(LAB_ARGS)
 
 bench: env
-	$(BIN)/python workflow/scripts/bench.py
+	$(PINNED) $(BIN)/python workflow/scripts/bench.py
 
 clean-env:
 	rm -rf $(VENV)

@@ -1,6 +1,5 @@
-"""The whole pipeline: the session's one clean rebuild (tests/conftest.py) is byte-identical to
-the committed results/ (the report also numerically, via dipteran.pipeline.diffing); the DAG
-reruns exactly what an edit touches; an interrupted rebuild resumes and ends byte-identical to a
+"""The whole pipeline: the DAG reruns exactly what an edit touches (the session's one clean
+rebuild, tests/conftest.py, is compared with the committed results/ in test_comparison.py); an interrupted rebuild resumes and ends byte-identical to a
 clean one, with no committed file ever missing."""
 from __future__ import annotations
 
@@ -45,17 +44,6 @@ def _planned(dry: subprocess.CompletedProcess) -> set[str]:
     table = dry.stdout.split("Job stats:")[1].split("total")[0] if "Job stats:" in dry.stdout \
         else ""
     return {m.group(1) for m in re.finditer(r"^(\w+)\s+\d+\s*$", table, re.M)}
-
-
-@pytest.mark.rebuild
-def test_rebuild_is_byte_identical_to_committed_results(rebuild, tmp_path):
-    new, old = rebuild / "results", ROOT / "results"
-    assert _files(new) == _files(old)
-    different = [f for f in _files(new) if not filecmp.cmp(new / f, old / f, shallow=False)]
-    assert all(f.startswith("report/") for f in different), f"not byte-identical: {different}"
-    diff = compare_trees(old, new, tmp_path / "diff", load_tolerances(TOLERANCES))
-    assert diff.compared > 0
-    assert diff.ok, (tmp_path / "diff" / "summary.md").read_text()
 
 
 @pytest.mark.rebuild

@@ -7,6 +7,7 @@ import os
 import sys
 
 from dipteran.pipeline.config import ConfigError, validate_workflow_config
+from dipteran.pipeline.machine import pinned_env
 from dipteran.pipeline.provenance import config_hash, source_hash
 
 # a --configfile is layered over config/config.yaml: the merged result is what is validated,
@@ -19,6 +20,8 @@ try:
 except ConfigError as _err:
     raise WorkflowError(str(_err))
 os.environ.update(DIPTERAN_CONFIGFILES=os.pathsep.join(CONFIG_FILES))   # errors inside jobs
+# every job starts with the machine pins (dipteran.pipeline.machine): the same bytes on any CPU
+os.environ.update(pinned_env())
 
 RESULTS = "results"
 DERIVATIONS = f"{RESULTS}/derivations/derivations.md"

@@ -1,4 +1,4 @@
-"""The start of every rule script: the job's thread count for numba, OpenBLAS and OpenMP (the
+"""The start of every rule script: the job's thread count for numba and OpenMP (the
 rule's `threads:`, so two jobs on two cores do not each spin up every core), and the script's
 logging and warnings sent to the rule's log file.  Call it before importing numpy or dipteran."""
 import logging
@@ -6,8 +6,8 @@ import os
 import sys
 import warnings
 
-THREAD_VARIABLES = ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS",
-                    "NUMBA_NUM_THREADS")
+# OpenBLAS is held to one thread by the machine pins (dipteran.pipeline.machine)
+THREAD_VARIABLES = ("OMP_NUM_THREADS", "MKL_NUM_THREADS", "NUMBA_NUM_THREADS")
 
 
 def to_log(snakemake):

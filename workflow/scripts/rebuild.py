@@ -8,7 +8,8 @@ interruption (kill -9, Ctrl-C, out of memory) without the user typing --unlock o
   3. A stale Snakemake lock (.snakemake/locks/*, left by a killed run) is removed with
      `snakemake --unlock` only when no Snakemake process runs in this directory; otherwise the
      run stops and names the live processes.
-  4. `snakemake --rerun-incomplete ...`: jobs that were cut off are rerun.  Their outputs were
+  4. `snakemake --rerun-incomplete ...` with the machine pins (dipteran.pipeline.machine; the
+     Snakefile sets them again for a bare `snakemake`): jobs that were cut off are rerun.  Their outputs were
      never deleted (rules flag them `update`, jobs write them atomically), so a committed result
      stays in place, old or new, at every moment.
 
@@ -21,6 +22,8 @@ import os
 import subprocess
 import sys
 from pathlib import Path
+
+from dipteran.pipeline.machine import pinned_env
 
 ROOT = Path(__file__).resolve().parents[2]
 BIN = Path(sys.executable).parent
@@ -53,7 +56,8 @@ def live_snakemake(root: Path, exclude=()) -> list[str]:
 
 def main(args: list[str]) -> int:
     os.chdir(ROOT)
-    check = subprocess.run([sys.executable, "-m", "dipteran.core.codegen", "--check"])
+    env = pinned_env()
+    check = subprocess.run([sys.executable, "-m", "dipteran.core.codegen", "--check"], env=env)
     if check.returncode:
         print("make: the generated kernels do not match the model; run "
               "`python -m dipteran.core.codegen` and commit the result", file=sys.stderr)
@@ -77,7 +81,7 @@ def main(args: list[str]) -> int:
         subprocess.run([str(SNAKEMAKE), "--unlock", "--quiet"], check=True,
                        stdout=subprocess.DEVNULL)
     os.set_inheritable(fd, True)          # the make lock is held until Snakemake exits
-    os.execv(SNAKEMAKE, [str(SNAKEMAKE), "--rerun-incomplete", *args])
+    os.execve(SNAKEMAKE, [str(SNAKEMAKE), "--rerun-incomplete", *args], env)
 
 
 if __name__ == "__main__":

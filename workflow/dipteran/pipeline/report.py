@@ -230,6 +230,18 @@ def _status_rows(paper: dict, figs: list[Figure], audit: pd.DataFrame):
         yield number, paper[number], status, remark, link
 
 
+def machine_line(m: dict) -> str:
+    """The numeric profile the results were made under (`pipeline.machine.effective`), one
+    line: what decides their bits, the same on every machine of the byte-identical layer."""
+    np_ = m["numpy_dispatch"]
+    blas = "; ".join(f"{b['library']} {b['version']} {b['core']} kernels, {b['threads']} thread"
+                     for b in m["blas"])
+    return (f"{m['system']} {m['architecture']}, {m['libc']}; numpy loops: baseline "
+            f"{'+'.join(np_['baseline'])}, dispatched {'+'.join(np_['in_effect']) or 'none'}; "
+            f"BLAS: {blas}; numba target {m['numba_cpu']}; libm "
+            f"{m['libm_hwcaps'] or 'as the machine chooses'}; machine pins {m['pins']}")
+
+
 def _provenance_html(prov: dict) -> list[str]:
     pkgs = ", ".join(f"{k} {v}" for k, v in prov["packages"].items())
     return ["<h2 id='provenance'>Provenance</h2><ul class='provenance'>",
@@ -238,6 +250,8 @@ def _provenance_html(prov: dict) -> list[str]:
             "prints it for a checkout)</li>",
             f"<li>config: <code>sha256 {prov['config']}</code></li>",
             f"<li>pinned packages (requirements.lock): {html.escape(pkgs)}</li>",
+            f"<li>numeric profile (<code>dipteran.pipeline.machine</code>): "
+            f"{html.escape(machine_line(prov['machine']))}</li>",
             "<li>rebuild everything: <code>make</code>; one figure: "
             "<code>.venv/bin/snakemake --cores 2 fig05</code> (any target name below); "
             "check: <code>make test</code></li></ul>"]
@@ -428,7 +442,7 @@ def _markdown(figs, audit, counts, paper, err, provenance, experiment=()) -> str
         md += ["## Provenance", "", f"- source tree sha256 `{provenance['source']}`",
                f"- config sha256 `{provenance['config']}`",
                "- packages: " + ", ".join(f"{k} {v}" for k, v in provenance["packages"].items()),
-               ""]
+               f"- numeric profile: {machine_line(provenance['machine'])}", ""]
     for section in dict.fromkeys(f.section for f in figs):
         md += [f"## {section}", ""]
         for fig in (f for f in figs if f.section == section):
