@@ -31,6 +31,23 @@ def pytest_configure(config):
                             "pipeline (deselected by make test-fast)")
 
 
+def pytest_terminal_summary(terminalreporter):
+    """Say which layer of the comparison with the committed results/ held (or failed)."""
+    for outcome in ("passed", "failed"):
+        for report in terminalreporter.stats.get(outcome, []):
+            for key, value in getattr(report, "user_properties", ()):
+                if key == "comparison_layer":
+                    terminalreporter.write_line(f"comparison with the committed results/: layer "
+                                                f"{value} {'held' if outcome == 'passed' else 'FAILED'}")
+
+
+def machine_profile(repo: Path) -> dict:
+    """The machine profile of a process started as the pipeline's jobs are (with the pins)."""
+    out = subprocess.run([sys.executable, "-m", "dipteran.pipeline.machine", "--profile"],
+                         cwd=repo, env=clone_env(repo), check=True, capture_output=True, text=True)
+    return json.loads(out.stdout)
+
+
 def pytest_collection_modifyitems(config, items):
     figures = ROOT / "tests" / "figures"
     for item in items:
@@ -85,6 +102,7 @@ def rebuild_root(tmp_path_factory) -> Path:
             run = run_make(repo, "--cores", "2")
             done.write_text(json.dumps({"returncode": run.returncode,
                                         "seconds": round(time.perf_counter() - t0, 1),
+                                        "machine": machine_profile(repo),
                                         "log": (run.stdout + run.stderr)[-6000:]}))
     state = json.loads(done.read_text())
     if state["returncode"] != 0:

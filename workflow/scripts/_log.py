@@ -1,16 +1,24 @@
 """The start of every rule script: the job's thread count for numba and OpenMP (the
 rule's `threads:`, so two jobs on two cores do not each spin up every core), and the script's
-logging and warnings sent to the rule's log file.  Call it before importing numpy or dipteran."""
+logging and warnings sent to the rule's log file; a job started without the machine pins
+(dipteran.pipeline.machine) is refused.  Call it before importing numpy."""
 import logging
 import os
 import sys
 import warnings
+
+from dipteran.pipeline.machine import missing_pins
 
 # OpenBLAS is held to one thread by the machine pins (dipteran.pipeline.machine)
 THREAD_VARIABLES = ("OMP_NUM_THREADS", "MKL_NUM_THREADS", "NUMBA_NUM_THREADS")
 
 
 def to_log(snakemake):
+    missing = missing_pins()
+    if missing:                           # started around the Snakefile, which sets them
+        raise RuntimeError(f"rule {snakemake.rule}: the job started without the machine pins "
+                           f"({', '.join(missing)}); its bytes would depend on this CPU. Run it "
+                           "through snakemake or make (dipteran.pipeline.machine)")
     threads = max(1, int(snakemake.threads))
     numba_loaded = "numba" in sys.modules
     for var in THREAD_VARIABLES:

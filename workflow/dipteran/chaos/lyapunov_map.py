@@ -13,6 +13,7 @@ import pandas as pd
 
 from dipteran.chaos.lyapunov import batch_means, rk4_step, spectrum_rows
 from dipteran.core.params import Params
+from dipteran.pipeline.io import known_digits
 
 COLUMNS = ["index", "Omega", "M0", "lambda1", "lambda2", "error1", "error2", "start"]
 
@@ -50,4 +51,8 @@ def compute(p: Params, grid: dict, lo: int, hi: int, steps_per_period: int,
             lam_k = np.where(np.isfinite(lam[j, :, 0]), lam[j, :, 0], -np.inf)
             b = int(np.argmax(lam_k))
             rows.append((int(k), Om[iO], M0[k % len(M0)], *lam[j, b], *err[j, b], b))
-    return pd.DataFrame(rows, columns=COLUMNS)
+    table = pd.DataFrame(rows, columns=COLUMNS)
+    for k in ("1", "2"):                  # a chaotic exponent is known to its batch-means error
+        table[f"lambda{k}"], table[f"error{k}"] = known_digits(table[f"lambda{k}"],
+                                                               table[f"error{k}"])
+    return table

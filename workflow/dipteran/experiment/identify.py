@@ -46,6 +46,7 @@ import pandas as pd
 
 from dipteran.core.params import Params
 from dipteran.integrate.simulate import Event, simulate
+from dipteran.pipeline.io import known_digits
 from dipteran.statics.landscape import moment, stiffness
 
 #: the kernel's forcing frequency that makes M0 sin(Omega T + pi/2) a constant moment
@@ -56,6 +57,10 @@ DYNAMIC_NAMES = ("kappa", "xi", "mu", "delta_cam")
 #: prior (their covariance: `static_covariance`): every one the release model depends on --
 #: alpha, beta, gamma = gamma_g / sigma and the bias (bias / sigma in the release equation)
 REFINED = ("alpha", "beta", "sigma", "bias")
+
+
+def _two_digits(error: float) -> float:
+    return known_digits(error, error)[1]
 
 
 @dataclass
@@ -70,9 +75,11 @@ class Fit:
     result: lmfit.minimizer.MinimizerResult
 
     def table(self, data_set: str, truth: dict | None = None) -> pd.DataFrame:
+        # a standard error is itself known to a few per cent (the bootstrap's to 1/sqrt(2 N)):
+        # written to 2 significant digits
         rows = [{"data_set": data_set, "parameter": n, "value": v,
-                 "stderr_covariance": self.stderr.get(n, np.nan),
-                 "stderr_bootstrap": self.bootstrap.get(n, np.nan),
+                 "stderr_covariance": _two_digits(self.stderr.get(n, np.nan)),
+                 "stderr_bootstrap": _two_digits(self.bootstrap.get(n, np.nan)),
                  "truth": (truth or {}).get(n, np.nan)} for n, v in self.values.items()]
         return pd.DataFrame(rows)
 

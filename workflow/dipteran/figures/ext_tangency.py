@@ -10,6 +10,7 @@ from dipteran.chaos.tangency import tangency
 from dipteran.core.params import Params
 from dipteran.figures.layout import parts
 from dipteran.pipeline import plotting
+from dipteran.pipeline.io import known_digits
 
 SECTION = "Section 5.3: chaos"
 COLORS = {"homoclinic": "C0", "heteroclinic": "C3"}
@@ -42,7 +43,8 @@ def run(cfg: dict, out: dict):
                          f"$\\xi = {p.xi:g}$", xlim=(0, 1))
             ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.16), ncol=3)
             plotting.panel_letter(ax, letter)
-            frames.append(plotting.tidy(letter, "tangency", [Om], [tg.M0], [tg.error]))
+            frames.append(plotting.tidy(letter, "tangency", [Om],
+                                        *known_digits([tg.M0], [tg.error])))
         # (c) tangency / Melnikov against xi
         ax = axes[1, 0]
         for orbit in ORBITS:
@@ -53,7 +55,7 @@ def run(cfg: dict, out: dict):
             err = np.array([t.error for t in tgs]) / (xis * R)
             ax.errorbar(xis, np.abs(ratio - 1), yerr=err, marker=MARKERS[orbit], ms=4,
                         color=COLORS[orbit], label=f"{orbit}, $R = {R:.6g}$")
-            frames.append(plotting.tidy("c", f"ratio:{orbit}", xis, ratio, err))
+            frames.append(plotting.tidy("c", f"ratio:{orbit}", xis, *known_digits(ratio, err)))
         ax.set(xscale="log", yscale="log", xlabel=r"$\xi$",
                ylabel=r"$|M_0^{t}/(\xi R) - 1|$",
                title=rf"tangency / Melnikov $\to 1$ as $\xi \to 0$, $\Omega_0 = {Om:g}$")
@@ -71,8 +73,8 @@ def run(cfg: dict, out: dict):
                    for o in pts]
             ax.plot(pts, [t.M0 for t in tgs], "o", ms=5, mfc="w", color=COLORS[orbit],
                     label=f"tangency {orbit}")
-            frames.append(plotting.tidy("d", f"tangency:{orbit}", pts, [t.M0 for t in tgs],
-                                        [t.error for t in tgs]))
+            frames.append(plotting.tidy("d", f"tangency:{orbit}", pts, *known_digits(
+                [t.M0 for t in tgs], [t.error for t in tgs])))
         ax.set(xlabel=r"$\Omega_0$", ylabel=r"critical $M_0$", yscale="log",
                title=rf"$\xi = {p.xi:g}$: first tangency vs. $\xi R(\Omega_0)$")
         ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.16), ncol=2)

@@ -19,8 +19,13 @@ rules (first matching glob wins, each with a mandatory `why:`) and ignore globs.
 `*` and `?` (not crossing `/`) and `**` (any depth); a glob without `/` matches the file
 name at any depth, as in `.gitignore`.
 
-CLI: `python -m dipteran.pipeline.diffing REFERENCE CANDIDATE --report DIR [--tolerances FILE]`
-exits 0 when the trees agree, 1 (printing the summary) when they do not, 2 on bad input.
+Two layers (`compare_layered`): on x86-64 Linux, where the machine pins
+(`dipteran.pipeline.machine`) make every rebuild bit-for-bit the same, a rebuild must equal the
+reference byte for byte; elsewhere it must pass the tolerances.
+
+CLI: `python -m dipteran.pipeline.diffing REFERENCE CANDIDATE --report DIR [--tolerances FILE]
+[--layer bytes|tolerances]` exits 0 when the trees agree in the layer (default: this machine's),
+1 (printing the summary) when they do not, 2 on bad input.
 """
 from __future__ import annotations
 
@@ -37,6 +42,8 @@ import numpy as np
 import pandas as pd
 import yaml
 from PIL import Image
+
+from dipteran.pipeline import machine
 
 DEFAULTS = {"csv": {"rtol": 1e-9, "atol": 1e-12}, "png": {"rms": 1.0}}
 DEFAULT_IGNORE = ["logs/**"]
@@ -425,6 +432,51 @@ def compare_trees(reference: Path, candidate: Path, report_dir: Path, tolerances
     return diff
 
 
+# ---------------------------------------------------------------- the two layers
+
+#: the comparison's layers: equal bytes where the machine pins make that the promise (x86-64
+#: Linux, `machine.BYTE_IDENTICAL`), the declared tolerances everywhere else
+LAYERS = ("bytes", "tolerances")
+
+
+def layer_here() -> str:
+    """The layer a rebuild on this machine must pass."""
+    return "bytes" if machine.byte_identical_here() else "tolerances"
+
+
+@dataclass
+class LayeredDiff:
+    """Outcome of `compare_layered`: the layer applied, the files whose bytes differ (or exist
+    on one side only), and the tolerance comparison of every file (always made: it says how
+    far a differing file is off)."""
+    layer: str
+    different: list[str]
+    tree: TreeDiff
+
+    @property
+    def ok(self) -> bool:
+        return not self.different if self.layer == "bytes" else self.tree.ok
+
+    def summary(self) -> str:
+        held = "held" if self.ok else "FAILED"
+        head = f"layer {self.layer!r} {held}: {len(self.different)} of {self.tree.compared} " \
+               "files differ in their bytes"
+        return head + ("" if self.ok and self.layer == "bytes" else "\n" + self.tree.summary())
+
+
+def compare_layered(reference: Path, candidate: Path, report_dir: Path,
+                    tolerances: dict | None = None, layer: str | None = None) -> LayeredDiff:
+    """Compare two trees in `layer` ("bytes" or "tolerances"; default `layer_here()`)."""
+    layer = layer or layer_here()
+    if layer not in LAYERS:
+        raise ValueError(f"layer {layer!r}: allowed are {', '.join(LAYERS)}")
+    tree = compare_trees(reference, candidate, report_dir, tolerances)
+    different = [r.relpath for r in tree.results if r.method == "presence"
+                 or (r.method != "skip" and (Path(reference, r.relpath).read_bytes()
+                                             != Path(candidate, r.relpath).read_bytes()))]
+    return LayeredDiff(layer, different, tree)
+
+
 def main(argv: list[str] | None = None) -> int:
     """CLI entry point; returns the exit status (0 ok, 1 mismatch, 2 bad input)."""
     parser = argparse.ArgumentParser(prog="python -m dipteran.pipeline.diffing", description=__doc__.splitlines()[0])
@@ -432,15 +484,17 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("candidate", type=Path)
     parser.add_argument("--report", type=Path, required=True, help="directory for summary.md and diff images")
     parser.add_argument("--tolerances", type=Path, help="YAML tolerances file (default: built-in defaults)")
+    parser.add_argument("--layer", choices=LAYERS, help="bytes (x86-64 Linux) or tolerances "
+                        "(elsewhere); default: this machine's")
     args = parser.parse_args(argv)
     try:
         tol = load_tolerances(args.tolerances) if args.tolerances else None
-        diff = compare_trees(args.reference, args.candidate, args.report, tol)
+        diff = compare_layered(args.reference, args.candidate, args.report, tol, args.layer)
     except (ValueError, OSError) as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2
     if diff.ok:
-        print(f"OK: {diff.compared} files compared; summary in {args.report / 'summary.md'}")
+        print(f"OK: {diff.summary()}; summary in {args.report / 'summary.md'}")
         return 0
     print(diff.summary(), end="")
     return 1

@@ -26,3 +26,20 @@ def atomic_write(path, write):
 def write_text(path, text: str):
     """Atomic text write (captions, tables, reports)."""
     atomic_write(path, lambda f: Path(f).write_text(text))
+
+
+def known_digits(values, errors, digits: int = 2):
+    """(values, errors) written to what the errors support: each error to `digits` significant
+    digits, its value to the same decimal place. The digits past an error estimate are noise,
+    and a machine's rounding noise must not reach a committed file. Where an error is 0, NaN
+    or infinite, value and error are returned as they are. Scalars or sequences alike."""
+    import numpy as np
+    v, e = np.array(values, dtype=float), np.array(errors, dtype=float)
+    v_out, e_out = v.copy(), e.copy()
+    for i in np.ndindex(v.shape):
+        err = abs(e[i]) if e.shape else abs(float(e))
+        if err > 0 and np.isfinite(err):
+            place = int(np.floor(np.log10(err))) - (digits - 1)
+            v_out[i] = round(float(v[i]), -place)
+            e_out[i] = round(float(e[i] if e.shape else e), -place)
+    return (v_out.item(), e_out.item()) if v.shape == () else (v_out, e_out)

@@ -68,6 +68,12 @@ def pinned_env(env=None) -> dict[str, str]:
     return env
 
 
+def missing_pins(env=os.environ) -> list[str]:
+    """The pins this process should have started with and did not ('NAME=value')."""
+    want = pinned_env(env)
+    return [f"{k}={want[k]}" for k in PINS if k in want and env.get(k) != want[k]]
+
+
 def byte_identical_here() -> bool:
     """True where a pinned rebuild must equal the committed bytes (the first layer)."""
     return (platform.system(), platform.machine()) in BYTE_IDENTICAL and pins_on()
@@ -121,13 +127,11 @@ def profile() -> dict:
     import numba
     import numpy
     import scipy
-    from numpy._core._multiarray_umath import __cpu_dispatch__, __cpu_features__
     cpu = _cpuinfo()
     return {**effective(),
             "cpu_model": cpu.get("model name", platform.processor()),
             "cpu_flags": sorted(cpu.get("flags", "").split()),
             "cpus": os.cpu_count(),
-            "numpy_found": [f for f in __cpu_dispatch__ if __cpu_features__.get(f)],
             "machine_set": {k: os.environ.get(f"DIPTERAN_MACHINE_{k}") for k in PINS
                             if os.environ.get(f"DIPTERAN_MACHINE_{k}")},
             "thread_caps": {k: os.environ[k] for k in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS",
@@ -146,7 +150,9 @@ if __name__ == "__main__":
     if len(sys.argv) < 2:
         sys.exit("usage: python -m dipteran.pipeline.machine COMMAND [ARGS...]  (runs COMMAND "
                  "with the machine pins)\n       python -m dipteran.pipeline.machine --profile")
-    if sys.argv[1] == "--profile":
+    if sys.argv[1] == "--profile":            # of a process started with the pins
+        if missing_pins():
+            exec_pinned([sys.executable, "-m", "dipteran.pipeline.machine", "--profile"])
         import json
         print(json.dumps(profile(), indent=1))
     else:
