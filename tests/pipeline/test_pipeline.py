@@ -112,21 +112,151 @@ REDUCED = """figures:
 """
 TARGETS = ["fig02", "fig04", "derivations"]
 
+#: The test's hold on a run, so that a kill lands where it is meant to by construction, never by
+#: timing: written as sitecustomize.py into a folder put first on the run's PYTHONPATH, it is
+#: run by every Python process of the run as the interpreter starts. A process whose command
+#: line matches $DIPTERAN_TEST_HOLD announces itself as $DIPTERAN_TEST_GATE/held-PID and waits
+#: until the test writes release-PID there (or gives up once its parent is gone or after 15
+#: minutes, so that a failed test leaks nothing). A Ctrl-C ends it as it ends a Python program.
+GATE = r'''
+import os, re, signal, time
 
-def _start(repo: Path, log: Path) -> subprocess.Popen:
-    """`make` of the reduced targets in its own process group (as a terminal would run it)."""
-    return subprocess.Popen([sys.executable, "workflow/scripts/rebuild.py", "--cores", "1",
-                             *TARGETS, "--configfile", "reduced.yaml"], cwd=repo,
-                            env=clone_env(repo), stdout=log.open("w"), stderr=subprocess.STDOUT,
-                            start_new_session=True)
+
+def _hold():
+    pattern, gate = os.environ.get("DIPTERAN_TEST_HOLD"), os.environ.get("DIPTERAN_TEST_GATE")
+    if not (pattern and gate):
+        return
+    with open("/proc/self/cmdline", "rb") as f:
+        cmd = f.read().replace(b"\0", b" ").decode(errors="replace")
+    if not re.search(pattern, cmd):
+        return
+    pid, parent, deadline = os.getpid(), os.getppid(), time.monotonic() + 900
+    with open(os.path.join(gate, f".held-{pid}"), "w") as f:
+        f.write(cmd)
+    os.replace(os.path.join(gate, f".held-{pid}"), os.path.join(gate, f"held-{pid}"))
+    try:
+        while not os.path.exists(os.path.join(gate, f"release-{pid}")):
+            if os.getppid() != parent or time.monotonic() > deadline:
+                os._exit(70)
+            time.sleep(0.02)
+    except KeyboardInterrupt:
+        signal.signal(signal.SIGINT, signal.SIG_DFL)
+        os.kill(pid, signal.SIGINT)
 
 
-def _wait_for(log: Path, text: str, proc, timeout=300):
-    t0 = time.time()
-    while text not in log.read_text():
-        assert proc.poll() is None, f"finished before {text!r}:\n{log.read_text()[-2000:]}"
-        assert time.time() - t0 < timeout, log.read_text()[-2000:]
+_hold()
+'''
+#: a job of the run: Snakemake runs a rule's script as .snakemake/scripts/tmpXXXX.NAME.py
+JOB = r"\.snakemake/scripts/tmp\w+\.\w+\.py"
+#: rebuild.py's first step, the codegen check, while rebuild.py waits for it (start-up)
+CODEGEN = r" -m dipteran\.core\.codegen --check"
+
+
+def _start(repo: Path, log: Path, gate: Path | None = None,
+           hold: str | None = None) -> subprocess.Popen:
+    """`make` of the reduced targets in its own process group (as a terminal would run it);
+    with `hold`, each of its processes whose command line matches it waits in `gate`."""
+    env = clone_env(repo)
+    if hold:
+        (gate / "site").mkdir(parents=True)
+        (gate / "site" / "sitecustomize.py").write_text(GATE)
+        env.update(DIPTERAN_TEST_HOLD=hold, DIPTERAN_TEST_GATE=str(gate),
+                   PYTHONPATH=os.pathsep.join([str(gate / "site"), env["PYTHONPATH"]]))
+    with log.open("w") as out:
+        return subprocess.Popen([sys.executable, "workflow/scripts/rebuild.py", "--cores", "1",
+                                 *TARGETS, "--configfile", "reduced.yaml"], cwd=repo, env=env,
+                                stdout=out, stderr=subprocess.STDOUT, start_new_session=True)
+
+
+def _wait(what: str, found, proc, log: Path, timeout=600):
+    """Poll `found()` until it returns something true, and return that: an event wait (the
+    timeout only guards against a hang). The run ending before is a failure."""
+    t0 = time.monotonic()
+    while not (hit := found()):
+        assert proc.poll() is None, f"the run ended before {what}:\n{log.read_text()[-3000:]}"
+        assert time.monotonic() - t0 < timeout, f"no {what} in {timeout} s:\n" \
+            + log.read_text()[-3000:]
         time.sleep(0.05)
+    return hit
+
+
+def _wait_for(log: Path, text: str, proc, timeout=600):
+    _wait(repr(text), lambda: text in log.read_text(), proc, log, timeout)
+
+
+def _stat(pid) -> tuple[str, int, int] | None:
+    """(state, parent pid, process group) of `pid` from /proc; None once it is gone."""
+    try:
+        fields = Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()
+    except (OSError, IndexError):
+        return None
+    return fields[0], int(fields[1]), int(fields[2])
+
+
+def _held(gate: Path, proc, log: Path, known=()) -> int:
+    """Wait until a process of the run `proc` (not one of `known`) is held in `gate`; its pid,
+    once /proc shows it alive in the run's process group (held, it cannot go on)."""
+    def new():
+        return sorted(int(f.name.split("-")[1]) for f in gate.glob("held-*")
+                      if int(f.name.split("-")[1]) not in known)
+    pid = _wait("a held process", new, proc, log)[0]
+    stat = _stat(pid)
+    assert stat and stat[0] not in "ZX" and stat[2] == proc.pid, (pid, stat)
+    return pid
+
+
+def _in_first_job(proc, log: Path, gate: Path):
+    """The first job runs, held at its start: Snakemake has started it and finished none."""
+    _held(gate, proc, log)
+    _wait_for(log, "\nJob ", proc)
+    assert "Finished jobid" not in log.read_text(), log.read_text()[-3000:]
+
+
+def _in_start_up(proc, log: Path, gate: Path):
+    """rebuild.py waits for its codegen check, held: Snakemake has not started."""
+    pid = _held(gate, proc, log)
+    assert _stat(pid)[1] == proc.pid
+    assert b"rebuild.py" in Path(f"/proc/{proc.pid}/cmdline").read_bytes()
+    assert "\nJob " not in log.read_text(), log.read_text()[-3000:]
+
+
+def _between_jobs(proc, log: Path, gate: Path):
+    """One job finished, and the run cannot finish: the first job is released, every later
+    one is held at its start (the kill lands before the next job starts or while it is held)."""
+    first = _held(gate, proc, log)
+    (gate / f"release-{first}").touch()
+    _wait_for(log, "Finished jobid", proc)
+    assert log.read_text().count("Finished jobid") == 1, log.read_text()[-3000:]
+
+
+def _alive(pgid: int) -> list[int]:
+    """The processes of group `pgid` still running (a zombie waiting for its reaper is gone)."""
+    return [int(d.name) for d in Path("/proc").iterdir() if d.name.isdigit()
+            and (st := _stat(d.name)) and st[2] == pgid and st[0] not in "ZX"]
+
+
+def _wait_gone(pgid: int, timeout=120):
+    """Until no process of the group `pgid` is left."""
+    t0 = time.monotonic()
+    while True:
+        try:
+            os.killpg(pgid, 0)
+        except ProcessLookupError:
+            return
+        if not _alive(pgid):
+            return
+        assert time.monotonic() - t0 < timeout, f"group {pgid} still runs: {_alive(pgid)}"
+        time.sleep(0.05)
+
+
+def _kill(proc, sig):
+    """`sig` to the run's process group, then what a closed terminal does; returns once every
+    process of the run is gone."""
+    os.killpg(proc.pid, sig)
+    proc.wait(timeout=120)
+    with contextlib.suppress(ProcessLookupError):
+        os.killpg(proc.pid, signal.SIGKILL)
+    _wait_gone(proc.pid)
 
 
 class _Watcher(threading.Thread):
@@ -162,29 +292,33 @@ def test_interrupted_rebuild_resumes_byte_identical(tmp_path):
     committed = [repo / "results" / f for f in reference]
     watcher = _Watcher(committed)
     watcher.start()
-    log = tmp_path / "make.log"
-    # (what to wait for in the run's log, seconds after it, signal): inside the first job,
-    # kill -9 and Ctrl-C; during start-up (the codegen check, the parse); between two jobs
-    interruptions = [("\nJob ", 1.0, signal.SIGKILL), ("\nJob ", 1.0, signal.SIGINT),
-                     (None, 0.5, signal.SIGKILL), ("Finished jobid", 0.0, signal.SIGKILL)]
-    for text, delay, sig in interruptions:
+    # (the state to kill the run in, the processes held there, signal): inside the first job,
+    # kill -9 and Ctrl-C; during start-up (the codegen check); between two jobs. Each run is
+    # held where it is to be killed (GATE), so no kill depends on how fast anything runs.
+    interruptions = [(_in_first_job, JOB, signal.SIGKILL), (_in_first_job, JOB, signal.SIGINT),
+                     (_in_start_up, CODEGEN, signal.SIGKILL),
+                     (_between_jobs, JOB, signal.SIGKILL)]
+    proc = None
+    try:
+        for i, (state, hold, sig) in enumerate(interruptions):
+            log, gate = tmp_path / f"make{i}.log", tmp_path / f"gate{i}"
+            proc = _start(repo, log, gate, hold)
+            state(proc, log, gate)
+            _kill(proc, sig)
+            for f in committed:                              # old or new bytes, never partial
+                assert f.read_bytes() == reference[str(f.relative_to(repo / "results"))], f
+        plain = _snakemake(repo, "-n", "--cores", "1", *TARGETS, "--configfile", "reduced.yaml")
+        assert plain.returncode != 0                         # what the user saw before
+        log = tmp_path / "make.log"
         proc = _start(repo, log)
-        if text:
-            _wait_for(log, text, proc)
-        time.sleep(delay)
-        os.killpg(proc.pid, sig)
-        proc.wait(timeout=120)
-        with contextlib.suppress(ProcessLookupError):       # what a closed terminal does
-            os.killpg(proc.pid, signal.SIGKILL)
-        time.sleep(0.5)
-        for f in committed:                                  # old or new bytes, never partial
-            assert f.read_bytes() == reference[str(f.relative_to(repo / "results"))], f
-    plain = _snakemake(repo, "-n", "--cores", "1", *TARGETS, "--configfile", "reduced.yaml")
-    assert plain.returncode != 0                             # what the user saw before
-    proc = _start(repo, log)
-    assert proc.wait(timeout=900) == 0, log.read_text()[-3000:]
-    watcher.stop.set()
-    watcher.join()
+        assert proc.wait(timeout=900) == 0, log.read_text()[-3000:]
+    finally:                                                 # a failed test leaves no run
+        if proc is not None and (proc.poll() is None or _alive(proc.pid)):
+            with contextlib.suppress(ProcessLookupError):
+                os.killpg(proc.pid, signal.SIGKILL)
+            proc.wait(timeout=120)
+        watcher.stop.set()
+        watcher.join()
     assert not watcher.missing, f"committed results went missing: {sorted(watcher.missing)}"
     assert _files(repo / "results") == sorted(reference)
     for f, data in reference.items():
