@@ -32,11 +32,18 @@ rules:
     why: standard errors (covariance and bootstrap) are known to a few per cent and written to
       2 digits, so the last one can flip; the fitted values move far less (least-squares optimum,
       ftol 1e-10)
-  - glob: "chaos/ext_lyapunov_map.csv"
-    rtol: 5.0e-2
-    atol: 1.0e-8
-    why: chaotic trajectories separate like exp(lambda t), so the exponents and their error bars
-      are known only to the batch-means error, to which they are written (2 digits of the error)
+  - glob: "*ext_poincare.*"
+    mode: skip
+    why: points of a chaotic orbit; a last-bit difference grows like exp(lambda t), so after the
+      transient the points are another sample of the same attractor and no digit of a point is
+      stable (seen from the AVX-512 machine's libm and loops to the pinned SSE2 ones - every
+      point moved, the PNG by RMS 23); on x86-64 the bytes layer holds them
+  - glob: "*ext_lyapunov_map.*"
+    mode: skip
+    why: each cell is the largest exponent over 2 starts after 300 periods; cells on the border
+      of chaos and those whose starts fall in coexisting attractors flip between machines
+      (seen, same move as ext_poincare - 102 of 1640 exponents, the PNG by RMS 9, the map's
+      regions unchanged), so no per-cell tolerance holds; on x86-64 the bytes layer holds them
   - glob: "experiment/*.csv"
     rtol: 1.0e-5
     atol: 1.0e-12
@@ -56,15 +63,17 @@ rules:
     why: the forced-sweep figure draws the fitted values and their predictions (experiment/)
   - glob: "data/ext_forced_response.csv"
     rtol: 1.0e-5
-    atol: 1.0e-12
+    atol: 1.0e-9
     why: periodic orbits by shooting to tol 1e-10 and continued through folds, where an
-      amplitude is ill-conditioned in the frequency (dA/dOmega infinite at the fold)
+      amplitude is ill-conditioned in the frequency (dA/dOmega infinite at the fold); the strobe
+      change of a settled sweep point (z, ~1e-9) is a convergence residual written to 2 digits
   - glob: "data/*.csv"
     rtol: 1.0e-7
-    atol: 1.0e-12
+    atol: 1.0e-10
     why: curves from quadratures, root finding and Chebyshev fits at double precision whose
       refinement (bisection where log R is steep, event location) branches on the last bits;
-      a curve drawn through the same points to 1e-7 relative is the same curve
+      a curve drawn through the same points to 1e-7 relative is the same curve; near a zero of
+      a curve its values are known absolutely, to ~1e-11 (fig22's moment near M_s = 0)
   - glob: "*.svg"
     mode: skip
     why: the vector copy of the PNG beside it, whose numbers are the CSV beside both; each of

@@ -10,7 +10,8 @@ import pytest
 from matplotlib.figure import Figure
 from PIL import Image
 
-from dipteran.pipeline.diffing import compare_trees, load_tolerances, main, validate_tolerances
+from dipteran.pipeline.diffing import (compare_trees, glob_match, load_tolerances, main,
+                                       validate_tolerances)
 
 REPO = Path(__file__).resolve().parents[2]
 
@@ -229,9 +230,16 @@ def test_report_dir_inside_candidate_is_not_compared(trees):
 
 
 def test_shipped_tolerances_file():
+    """The shipped defaults are the strict ones; every rule (the tolerance layer's) names a
+    committed file it applies to, and none is looser than a per-cent unless it skips a file."""
     tol = load_tolerances(REPO / "config" / "diff_tolerances.yaml")
-    assert tol == {"defaults": {"csv": {"rtol": 1e-9, "atol": 1e-12}, "png": {"rms": 1.0}},
-                   "rules": [], "ignore": ["logs/**"]}
+    assert tol["defaults"] == {"csv": {"rtol": 1e-9, "atol": 1e-12}, "png": {"rms": 1.0}}
+    assert tol["ignore"] == ["logs/**"]
+    committed = [p.relative_to(REPO / "results").as_posix()
+                 for p in (REPO / "results").rglob("*") if p.is_file()]
+    for rule in tol["rules"]:
+        assert any(glob_match(f, rule["glob"]) for f in committed), rule["glob"]
+        assert rule.get("mode") == "skip" or rule.get("rtol", 0) <= 5e-2, rule
 
 
 @pytest.mark.parametrize("text, key, allowed", [

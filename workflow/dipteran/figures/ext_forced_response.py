@@ -15,6 +15,7 @@ from dipteran.figures.layout import branches
 from dipteran.forced.routes import case_params
 from dipteran.integrate.simulate import simulate
 from dipteran.pipeline import records
+from dipteran.pipeline.io import known_digits
 
 SECTION = "Section 5.2: forced response"
 COLORS = {1: "C0", 2: "C2"}
@@ -140,8 +141,11 @@ def _frames(r, case, letter):
     for sw in r.sweeps:
         out.append(plotting.tidy(letter, f"{name}:sweep_{sw.direction}", sw.Omega,
                                  sw.fundamental, sw.half_p2p))
+        # the strobe change of a settled sweep point is a convergence residual, known to its
+        # order: two digits
         out.append(plotting.tidy(letter, f"{name}:sweep_{sw.direction}:settled", sw.Omega,
-                                 sw.settled.astype(float), sw.strobe_change))
+                                 sw.settled.astype(float),
+                                 known_digits(sw.strobe_change, sw.strobe_change)[1]))
     for j in r.jumps:
         out.append(plotting.tidy(letter, f"{name}:jump_{j.direction}:{j.kind}",
                                  [j.jump.Omega_before], [j.jump.fundamental_before],

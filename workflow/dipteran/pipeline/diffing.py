@@ -494,7 +494,8 @@ def main(argv: list[str] | None = None) -> int:
         print(f"error: {exc}", file=sys.stderr)
         return 2
     if diff.ok:
-        print(f"OK: {diff.summary()}; summary in {args.report / 'summary.md'}")
+        print(f"OK: {diff.tree.compared} files compared, {diff.summary()}; summary in "
+              f"{args.report / 'summary.md'}")
         return 0
     print(diff.summary(), end="")
     return 1
