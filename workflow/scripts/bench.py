@@ -6,7 +6,8 @@
     the same RK4 vectorised in numpy, and solve_ivp DOP853 at the loosest tolerance that is as
     accurate as the RK4 ensemble (timed on a subset, scaled to 10^4);
 (c) the cost of compiling the kernels (fresh numba cache) against loading them from the cache;
-(d) the tangent-linear RK4 throughput of the Lyapunov map (`bench.py lyapunov` runs only this).
+(d) the tangent-linear RK4 throughput of the Lyapunov map (`bench.py lyapunov` runs only this);
+(e)-(f) what the machine pins cost: the kernels timed with and without them (`bench.py pins`).
 Errors are final-state errors against a tight reference (our DOP853 at rtol 3e-14, checked
 against solve_ivp at the same tolerance); for the ensemble, the median over the runs (a few runs
 start near a basin boundary, where any error is amplified, and the max is printed too).  Times are the best of several runs, after a warm-up
@@ -224,9 +225,60 @@ def lyapunov_throughput():
           f"{nfev / cpu:.3g} per CPU second (target 2e7)")
 
 
+def kernel_times():
+    """(e), one process: the kernels' best CPU times, as `name seconds final-state` lines for
+    `pins()`: DOP853 over 200 periods at 1e-10, the 10^4-run RK4 ensemble, part (d)'s work."""
+    from dipteran.chaos.lyapunov import rk4_step, spectrum_rows
+    T = 200 * PERIOD
+    D.simulate(P, Y0, T, t_eval=[T], rtol=1e-10, atol=1e-10)
+    c, _, tr = best(lambda: D.simulate(P, Y0, T, t_eval=[T], rtol=1e-10, atol=1e-10), 20)
+    print(f"dop853 {c:.6f} {float(tr.y[-1][0])!r}")
+    th0, om0 = np.meshgrid(np.linspace(-np.pi, np.pi, 100, endpoint=False) + 0.013,
+                           np.linspace(-1.0, 1.0, 100))
+    y0s = np.column_stack([th0.ravel(), om0.ravel()])
+    D.simulate_ensemble(P, y0s[:8], 20 * PERIOD, dt=PERIOD / 100)
+    c, _, ens = best(lambda: D.simulate_ensemble(P, y0s, 20 * PERIOD, dt=PERIOD / 100), 3)
+    print(f"rk4_ensemble {c:.6f} {float(ens.y_final[0][0])!r}")
+    p = P.replace(xi=0.1, M0=0.4)
+    pars = np.tile(p.values(), (256, 1))
+    pars[:, 5] = np.linspace(0.05, 0.6, 256)
+    y0 = np.column_stack([np.linspace(-1.0, 1.0, 256), np.zeros(256)])
+    dt = rk4_step(PERIOD, 64)
+    numba.set_num_threads(1)
+    spectrum_rows(pars[:4], y0[:4], 2, 0, dt)
+    c, _, rows = best(lambda: spectrum_rows(pars, y0, 200, 0, dt), 3)
+    print(f"rk4_tangent {c:.6f} {float(rows[1][0][0])!r}")
+
+
+def pins():
+    """(f) what the machine pins (dipteran.pipeline.machine) cost: part (e) in a process with
+    the pins and in one without, side by side; the same work, and results equal to the last
+    bits or within them."""
+    from dipteran.pipeline import machine
+    off = {k: v for k, v in os.environ.items() if k not in machine.PINS}
+    runs = {}
+    for mode, env in (("pinned", machine.pinned_env()), ("unpinned", {**off, machine.SWITCH: "off"})):
+        out = subprocess.run([sys.executable, __file__, "kernel-times"], env=env, check=True,
+                             capture_output=True, text=True).stdout.split("\n")
+        runs[mode] = {ln.split()[0]: ln.split()[1:] for ln in out if ln}
+    print("\n(f) the machine pins' cost (best CPU s; first final-state component of each run)")
+    print(f"  {'kernel':<14s} {'pinned':>10s} {'unpinned':>10s} {'cost':>7s}  results")
+    for name, (t_on, y_on) in runs["pinned"].items():
+        t_off, y_off = runs["unpinned"][name]
+        same = "bit-identical" if y_on == y_off else f"differ by {abs(float(y_on) - float(y_off)):.1e}"
+        print(f"  {name:<14s} {float(t_on):10.4f} {float(t_off):10.4f} "
+              f"{float(t_on) / float(t_off) - 1:+7.1%}  {same}")
+
+
 def main():
     if sys.argv[1:] == ["lyapunov"]:              # only part (d)
         lyapunov_throughput()
+        return
+    if sys.argv[1:] == ["kernel-times"]:
+        kernel_times()
+        return
+    if sys.argv[1:] == ["pins"]:                  # only part (f)
+        pins()
         return
     print("dipteran integration kernels vs scipy.integrate.solve_ivp")
     print(f"  numpy {np.__version__}, scipy {scipy.__version__}, numba {numba.__version__}; "
@@ -239,6 +291,7 @@ def main():
     print(f"  (threading layer: {numba.threading_layer()})")
     lyapunov_throughput()
     compile_cost()
+    pins()
 
 
 if __name__ == "__main__":
