@@ -40,16 +40,19 @@ def lab():
                             stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
                             start_new_session=True)
     try:
-        for _ in range(120):
+        # wait for the event (the server answers); the deadline only guards against a hang,
+        # generous so that a loaded machine's slow start-up is not a failure
+        deadline = time.monotonic() + 600
+        while True:
             try:
                 _get(port, "api/status")
                 break
             except OSError:
                 if proc.poll() is not None:
                     pytest.fail(f"make lab exited: {proc.stdout.read().decode()[-2000:]}")
+                if time.monotonic() > deadline:
+                    pytest.fail("JupyterLab did not answer within 600 s")
                 time.sleep(0.5)
-        else:
-            pytest.fail("JupyterLab did not answer within 60 s")
         yield port
     finally:
         os.killpg(proc.pid, signal.SIGTERM)
