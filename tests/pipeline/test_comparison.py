@@ -25,9 +25,10 @@ NOISE_COMMIT = "293af21"
 def test_rebuild_matches_committed_results(rebuild, tmp_path, record_property):
     """The layer of this machine holds; `make test` prints which one (tests/conftest.py)."""
     diff = compare_layered(ROOT / "results", rebuild / "results", tmp_path / "diff", TOLERANCES)
-    record_property("comparison_layer", f"{diff.layer} ({diff.tree.compared} files, "
+    record_property("comparison_layer", f"{diff.layer} ({diff.files} files, "
                     f"{len(diff.different)} with other bytes)")
-    assert diff.tree.compared > 100
+    assert diff.files == len([p for p in (ROOT / "results").rglob("*")
+                              if p.is_file() and "logs" not in p.relative_to(ROOT).parts])
     assert diff.ok, diff.summary()
 
 
@@ -52,6 +53,14 @@ def _nudge_last_digit(csv: Path, row: int) -> tuple[str, str]:
     lines[row + 1] = ",".join(cells)
     csv.write_text("".join(lines))
     return old, cells[i]
+
+
+def test_the_byte_layer_compares_what_the_tolerances_skip(tmp_path):
+    tree = _copy(tmp_path)
+    svg = tree / "figures" / "fig02.svg"
+    svg.write_bytes(svg.read_bytes().replace(b"<svg", b"<svg data-x='1'", 1))
+    assert not compare_layered(ROOT / "results", tree, tmp_path / "b", TOLERANCES, "bytes").ok
+    assert compare_layered(ROOT / "results", tree, tmp_path / "t", TOLERANCES, "tolerances").ok
 
 
 def test_rounding_noise_fails_only_the_byte_layer(tmp_path):
@@ -98,6 +107,5 @@ def test_machine_noise_passes_the_tolerance_layer_and_fails_the_byte_layer(tmp_p
         (reference / rel).write_bytes(shown.stdout)
     tol = compare_layered(reference, NOISE, tmp_path / "t", TOLERANCES, "tolerances")
     assert tol.ok, tol.summary()
-    skipped = {r.relpath for r in tol.tree.results if r.method == "skip"}
-    assert sorted(tol.different) == sorted(set(files) - skipped)   # noise in every file
+    assert sorted(tol.different) == files            # noise in every file, and all of it passes
     assert not compare_layered(reference, NOISE, tmp_path / "b", TOLERANCES, "bytes").ok

@@ -457,23 +457,28 @@ class LayeredDiff:
     def ok(self) -> bool:
         return not self.different if self.layer == "bytes" else self.tree.ok
 
+    @property
+    def files(self) -> int:
+        """Files on both sides (every one of them compared byte for byte)."""
+        return sum(r.method != "presence" for r in self.tree.results)
+
     def summary(self) -> str:
         held = "held" if self.ok else "FAILED"
-        head = f"layer {self.layer!r} {held}: {len(self.different)} of {self.tree.compared} " \
+        head = f"layer {self.layer!r} {held}: {len(self.different)} of {self.files} " \
                "files differ in their bytes"
         return head + ("" if self.ok and self.layer == "bytes" else "\n" + self.tree.summary())
 
 
 def compare_layered(reference: Path, candidate: Path, report_dir: Path,
                     tolerances: dict | None = None, layer: str | None = None) -> LayeredDiff:
-    """Compare two trees in `layer` ("bytes" or "tolerances"; default `layer_here()`)."""
+    """Compare two trees in `layer` ("bytes" or "tolerances"; default `layer_here()`). In the
+    bytes layer every file counts, those the tolerances skip included."""
     layer = layer or layer_here()
     if layer not in LAYERS:
         raise ValueError(f"layer {layer!r}: allowed are {', '.join(LAYERS)}")
     tree = compare_trees(reference, candidate, report_dir, tolerances)
     different = [r.relpath for r in tree.results if r.method == "presence"
-                 or (r.method != "skip" and (Path(reference, r.relpath).read_bytes()
-                                             != Path(candidate, r.relpath).read_bytes()))]
+                 or Path(reference, r.relpath).read_bytes() != Path(candidate, r.relpath).read_bytes()]
     return LayeredDiff(layer, different, tree)
 
 
