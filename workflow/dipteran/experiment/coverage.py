@@ -19,7 +19,7 @@ from pathlib import Path
 
 import numpy as np
 import pandas as pd
-import yaml
+from dipteran.pipeline import safeyaml
 
 from dipteran.experiment import identify, processing, synthetic, units
 from dipteran.experiment.prototype import Prototype
@@ -31,7 +31,7 @@ EXACT = 1e-6
 
 def design(config=CONFIG) -> tuple[dict, float]:
     """(config experiment.synthetic, experiment.release_window) of the shipped data set."""
-    exp = yaml.safe_load(Path(config).read_text())["experiment"]
+    exp = safeyaml.load_file(config)["experiment"]
     return exp["synthetic"], float(exp["release_window"])
 
 

@@ -24,6 +24,8 @@ import numpy as np
 import pandas as pd
 import yaml
 
+from dipteran.pipeline import safeyaml
+
 from dipteran.experiment import units
 
 SCHEMAS = Path(__file__).with_name("schemas")
@@ -86,7 +88,7 @@ def table_schema(kind: str) -> dict:
 
 @lru_cache(maxsize=None)
 def _sidecar_schema() -> dict:
-    return yaml.safe_load((SCHEMAS / "sidecar.schema.yaml").read_text())
+    return safeyaml.load_file(SCHEMAS / "sidecar.schema.yaml")
 
 
 # -- the sidecar -----------------------------------------------------------------------------
@@ -110,8 +112,10 @@ def read_sidecar(path: Path) -> dict:
     path = Path(path)
     text = path.read_text(encoding="utf-8")
     try:
-        root = yaml.compose(text)
-        meta = yaml.safe_load(text)
+        meta = safeyaml.load(text, source=path)       # refuses bombs and depth, first
+        root = yaml.compose(text, Loader=safeyaml.LOADER)
+    except safeyaml.YAMLLimitError as exc:
+        raise DataError(path, exc.line, None, exc.problem, safeyaml.LIMITS) from None
     except yaml.YAMLError as exc:
         mark = getattr(exc, "problem_mark", None)
         raise DataError(path, mark.line + 1 if mark else 1, None, f"not valid YAML ({exc.problem})"
@@ -139,8 +143,9 @@ def read_sidecar(path: Path) -> dict:
             extra = sorted(set(err.instance) - set(err.schema.get("properties", {})))[0]
             fail(at + [extra], f"unknown key {extra!r}",
                  f"one of {sorted(err.schema.get('properties', {}))}")
-        fail(at, f"value {err.instance!r} is not allowed ({err.message})",
-             f"{err.validator} {err.validator_value!r}")
+        fail(at, f"value {safeyaml.describe(err.instance)} is not allowed "
+                 f"({safeyaml.shorten(err.message)})",
+             f"{err.validator} {safeyaml.describe(err.validator_value)}")
     kind = meta["kind"]
     fields = {f["name"]: f for f in table_schema(kind)["fields"]}
     for canon in meta["columns"]:

@@ -33,12 +33,13 @@ sys.modules.setdefault("rfc3987_syntax", None)
 import jsonschema  # noqa: E402
 from jsonschema import ValidationError  # noqa: E402
 
-_LOADER = getattr(yaml, "CSafeLoader", yaml.SafeLoader)     # libyaml when built with it
+from dipteran.pipeline.safeyaml import MAX_NODES, YAMLLimitError, check, describe, load_file, shorten  # noqa: E402,E501
+from dipteran.pipeline.safeyaml import size as _tree_size  # noqa: E402
 
 
 def read_yaml(path):
-    """A YAML file's content (safe loader: data only, no objects)."""
-    return yaml.load(Path(path).read_text(), Loader=_LOADER)
+    """A YAML file's content (`safeyaml`: data only, no objects, depth and size bounded)."""
+    return load_file(path)
 
 
 class ConfigError(ValueError):
@@ -101,7 +102,7 @@ def _distinct_letters(validator, flag, instance, schema):
     for i, panel in enumerate(instance):
         for j, letter in enumerate(panel.get("letters", []) if isinstance(panel, dict) else []):
             if letter in seen:
-                yield ValidationError(f"value {letter!r} is not allowed; panel letter already "
+                yield ValidationError(f"value {describe(letter)} is not allowed; panel letter already "
                                       f"used at {seen[letter]}", path=[i, "letters", j])
             seen.setdefault(letter, f"item {i}")
 
@@ -129,7 +130,8 @@ def _explain(err: ValidationError) -> str:
     words = {"minimum": ">=", "maximum": "<=", "exclusiveMinimum": ">", "exclusiveMaximum": "<",
              "minItems": "at least this many items:", "maxItems": "at most this many items:",
              "type": "of type", "pattern": "matching", "enum": "one of"}
-    return f"key {key}: value {err.instance!r} is not allowed; must be {words.get(rule, rule)} {allowed}"
+    return (f"key {key}: value {describe(err.instance)} is not allowed; must be "
+            f"{words.get(rule, rule)} {describe(allowed)}")
 
 
 def _non_finite(node, path=()):
@@ -162,7 +164,7 @@ def origin(path, files) -> str:
     for f in files:
         try:
             trees.append((str(f), read_yaml(f) or {}))
-        except (OSError, yaml.YAMLError):
+        except (OSError, yaml.YAMLError, YAMLLimitError):
             continue
     for depth in range(len(path), -1, -1):
         for name, tree in reversed(trees):
@@ -198,7 +200,12 @@ def _cached_validator(schema_path, stamp):
 
 
 def problems(config: dict, schema_path: Path) -> list[tuple[list, str]]:
-    """Every problem of `config`: (key path, one-line explanation), sorted by key."""
+    """Every problem of `config`: (key path, one-line explanation), sorted by key. A tree
+    beyond the YAML limits (`safeyaml`) is one problem, found before anything walks it."""
+    size = _tree_size(config)
+    if size is None or size[1] > MAX_NODES:
+        return [([], f"(top level): {describe(config)} is beyond {MAX_NODES:,} leaves or "
+                     "contains itself; nothing was validated")]
     found = [(p, f"key {_key(p)}: value {v!r} is not allowed; must be a finite number")
              for p, v in _non_finite(config)]
     found += [(list(e.absolute_path), _explain(e))
@@ -218,8 +225,13 @@ def validate(config: dict, schema_path: Path, source: str = "config", files=()) 
 
 
 def validate_workflow_config(config: dict, files, schema_path: Path) -> dict:
-    """The Snakefile's check, before any job: Snakemake's merged `config` from `files`
-    (config/config.yaml, then each --configfile)."""
+    """The Snakefile's check, before any job: each of `files` (config/config.yaml, then each
+    --configfile) within the YAML limits, then Snakemake's merged `config` from them."""
+    for f in files:
+        try:
+            check(Path(f).read_text(encoding="utf-8"), source=f)
+        except YAMLLimitError as exc:
+            raise ConfigError(f"invalid configuration: {exc}") from None
     return validate(config, schema_path, files=[str(f) for f in files])
 
 
@@ -228,8 +240,10 @@ def load(config_path: Path, schema_path: Path) -> dict:
     config_path = Path(config_path)
     try:
         config = read_yaml(config_path)
+    except YAMLLimitError as exc:
+        raise ConfigError(f"invalid configuration: {exc}") from None
     except yaml.YAMLError as exc:
-        raise ConfigError(f"{config_path}: not valid YAML: {exc}") from exc
+        raise ConfigError(f"{config_path}: not valid YAML: {shorten(str(exc))}") from exc
     if not isinstance(config, dict):
         raise ConfigError(f"{config_path}: top level must be a mapping of keys")
     return validate(config, schema_path, source=str(config_path))
@@ -253,14 +267,14 @@ def blame(err: BaseException, block: dict, prefix: str, files=None) -> ConfigErr
     'Params.beta = -1' -> figures.fig02.beta), their values and the config file."""
     if files is None:
         files = [f for f in os.environ.get("DIPTERAN_CONFIGFILES", "").split(os.pathsep) if f]
-    text = f"{type(err).__name__}: {err}"
+    text = f"{type(err).__name__}: {shorten(str(err))}"
     words = set(re.findall(r"[A-Za-z_][A-Za-z0-9_]*", str(err)))
     hits = [(p, v) for p, v in _leaves(block, ()) if p and isinstance(p[-1], str)
             and p[-1] in words and not isinstance(v, (dict, list))]
     head = prefix.split(".")
     where = origin(head, files) if files else "config"
     if hits:
-        keys = "; ".join(f"key {_key(head + p)} = {v!r}" for p, v in hits)
+        keys = "; ".join(f"key {_key(head + p)} = {describe(v)}" for p, v in hits)
     else:
         keys = f"key {prefix} (no single key of the block is named by the error)"
     return ConfigError(f"{where}: {keys}: the job failed with {text}")

@@ -43,7 +43,7 @@ import pandas as pd
 import yaml
 from PIL import Image
 
-from dipteran.pipeline import machine
+from dipteran.pipeline import machine, safeyaml
 
 DEFAULTS = {"csv": {"rtol": 1e-9, "atol": 1e-12}, "png": {"rms": 1.0}}
 DEFAULT_IGNORE = ["logs/**"]
@@ -60,9 +60,9 @@ def load_tolerances(path: Path | str) -> dict:
     """Read and validate a tolerances YAML file; return it with every default filled in."""
     path = Path(path)
     try:
-        data = yaml.safe_load(path.read_text(encoding="utf-8"))
+        data = safeyaml.load_file(path)
     except yaml.YAMLError as exc:
-        raise ValueError(f"{path}: not valid YAML: {exc}") from exc
+        raise ValueError(f"{path}: not valid YAML: {safeyaml.shorten(str(exc))}") from exc
     return validate_tolerances(data, source=str(path))
 
 

@@ -18,7 +18,7 @@ from pathlib import Path
 
 import pandas as pd
 import sympy as sp
-import yaml
+from dipteran.pipeline import safeyaml
 from docutils.core import publish_parts
 from sympy.parsing.sympy_parser import parse_expr
 
@@ -310,7 +310,7 @@ def build(figures: dict[str, str], caption_dir: Path, audit_csv: Path, derivatio
     if experiment:
         extra_sections = [*extra_sections, experiment[:3]]
     figs = _figures(figures, caption_dir)
-    paper = yaml.safe_load(Path(paper_figures).read_text()) if paper_figures else {}
+    paper = safeyaml.load_file(paper_figures) if paper_figures else {}
     sections = notebook_sections(notebook_dir) if notebook_dir else {}
     counts = _counts(audit)
     rule_of = {f.name: f.name for f in figs}
