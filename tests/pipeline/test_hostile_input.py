@@ -189,3 +189,40 @@ def test_a_bombed_sidecar_is_refused_by_snakemake(clone, tmp_path):
     side.write_text(side.read_text() + "notes: " + bomb() + "\n")
     _refused(clone, "--config", f"experimental_dir={data}",
              names=[f"{side}, line", "more than 100,000 nodes"])
+
+
+# --- large recordings: validated once per content ----------------------------------------------
+
+def test_a_table_is_validated_once_per_content(tmp_path, monkeypatch):
+    data, stamps = tmp_path / "bench", tmp_path / "stamps"
+    shutil.copytree(ROOT / "data" / "experimental", data)
+    reads = []
+    real = formats.read_table
+    monkeypatch.setattr(formats, "read_table", lambda p, m: reads.append(p.name) or real(p, m))
+    files = formats.bench_files(data, stamps)
+    assert len(reads) == 6 and len(files) == 12 and len(list(stamps.iterdir())) == 6
+    assert formats.bench_files(data, stamps) == files and len(reads) == 6    # nothing read again
+    csv = data / "release_p060deg.csv"
+    csv.write_text(csv.read_text().replace("60.8", "60.7", 1))                # one cell changed
+    formats.bench_files(data, stamps)
+    assert reads[6:] == ["release_p060deg.csv"]
+
+
+def test_a_bad_table_is_never_stamped(tmp_path):
+    data, stamps = tmp_path / "bench", tmp_path / "stamps"
+    shutil.copytree(ROOT / "data" / "experimental", data)
+    csv = data / "release_p060deg.csv"
+    csv.write_text(csv.read_text().replace("60.8", "abc", 1))
+    for _ in range(2):                             # refused at every parse, not only the first
+        with pytest.raises(formats.DataError, match="release_p060deg.csv, line 2"):
+            formats.bench_files(data, stamps)
+    assert formats.content_key(csv) not in {p.name for p in stamps.glob("*")}
+
+
+def test_a_changed_validator_validates_again(tmp_path, monkeypatch):
+    data, stamps = tmp_path / "bench", tmp_path / "stamps"
+    shutil.copytree(ROOT / "data" / "experimental", data)
+    formats.bench_files(data, stamps)
+    before = {formats.content_key(c) for c in data.glob("*.csv")}
+    monkeypatch.setattr(formats, "_validator_hash", lambda: "another validator")
+    assert {formats.content_key(c) for c in data.glob("*.csv")}.isdisjoint(before)

@@ -1,15 +1,17 @@
-# Bench data (Section 6): validated at parse time, so a bad file stops the run before any job;
-# processed, fitted, compared with theory.  The folder is config experimental_dir.  The
-# validation imports no model code (formats + units; ~1.5 s, most of it frictionless).
+# Bench data (Section 6): validated at parse time, so a bad file stops the run before any job,
+# and once per content (formats.bench_files: a file already validated costs a hash); processed,
+# fitted, compared with theory.  The folder is config experimental_dir.  The validation imports
+# no model code (formats + units; frictionless only when a table is validated).
 
 from dipteran.experiment import formats as _formats
 
 EXPERIMENTAL_DIR = config.get("experimental_dir", "data/experimental")
+#: a measurement is validated once per content (its stamp here): not at every parse
+BENCH_STAMPS = ".snakemake/dipteran-validated"
 try:
-    _BENCH = _formats.validate_folder(EXPERIMENTAL_DIR)
+    BENCH_FILES = [str(f) for f in _formats.bench_files(EXPERIMENTAL_DIR, BENCH_STAMPS)]
 except _formats.DataError as _err:
     raise WorkflowError(f"bench data (config experimental_dir = {EXPERIMENTAL_DIR}): {_err}")
-BENCH_FILES = [str(f) for d in _BENCH for f in (d.csv, d.sidecar)]
 EXPERIMENT = f"{RESULTS}/experiment"
 EXPERIMENT_PROCESSED = {n: f"{EXPERIMENT}/{n}.csv" for n in _formats.PROCESSED} | {
     "meta": f"{EXPERIMENT}/meta.json"}

@@ -7,11 +7,14 @@ are checked in three stages: the raw text (empty, BOM, delimiter, decimal comma)
 Frictionless validation of the table schema (types, missing and extra cells), then the
 physics (finite, increasing time, plausible angles, sweep directions, duplicates).  Every
 error is a `DataError` naming the file, the line and the column (or sidecar key), what was
-found and what was expected.  Validation only reads: it never writes a file.
+found and what was expected.  Validation only reads the bench files; `bench_files` records
+the measurements it has validated (a stamp per content, outside results/) so that a parse of
+the workflow validates a file again only when its bytes or the validator change.
 """
 from __future__ import annotations
 
 import csv
+import hashlib
 import io
 import json
 import math
@@ -24,9 +27,8 @@ import numpy as np
 import pandas as pd
 import yaml
 
-from dipteran.pipeline import safeyaml
-
 from dipteran.experiment import units
+from dipteran.pipeline import safeyaml
 
 SCHEMAS = Path(__file__).with_name("schemas")
 KINDS = ("static_moment", "free_release", "forced_sweep")
@@ -346,26 +348,79 @@ def _physics(path, table, meta, cols):
 def read(csv_path: Path) -> Dataset:
     """One validated measurement: the CSV and its sidecar (same stem, .yaml)."""
     csv_path = Path(csv_path)
+    sidecar = _sidecar_of(csv_path)
+    meta = read_sidecar(sidecar)
+    return Dataset(meta["kind"], csv_path, sidecar, meta, read_table(csv_path, meta))
+
+
+def _sidecar_of(csv_path: Path) -> Path:
     sidecar = csv_path.with_suffix(".yaml")
     if not sidecar.exists():
         raise DataError(csv_path, 1, None, f"no sidecar {sidecar.name}",
                         "a YAML sidecar with the same stem (see data/experimental/README.md)")
-    meta = read_sidecar(sidecar)
-    return Dataset(meta["kind"], csv_path, sidecar, meta, read_table(csv_path, meta))
+    return sidecar
+
+
+def _csvs(folder: Path) -> list[Path]:
+    """The folder's CSV files, each sidecar checked to have one."""
+    if not folder.is_dir():
+        raise DataError(folder, 1, None, "not a folder", "a folder of CSV files with YAML sidecars")
+    for side in sorted(folder.glob("*.yaml")):
+        if not side.with_suffix(".csv").exists():
+            raise DataError(side, 1, None, f"no CSV {side.with_suffix('.csv').name} for this sidecar",
+                            "each sidecar beside the CSV with the same stem")
+    return sorted(folder.glob("*.csv"))
 
 
 def validate_folder(folder) -> list[Dataset]:
     """Every measurement in a folder (sorted by name), validated; DataError on the first bad
     file.  The folder needs at least one file of each kind and one geometry for all."""
     folder = Path(folder)
-    if not folder.is_dir():
-        raise DataError(folder, 1, None, "not a folder", "a folder of CSV files with YAML sidecars")
-    csvs = sorted(folder.glob("*.csv"))
-    for side in sorted(folder.glob("*.yaml")):
-        if not side.with_suffix(".csv").exists():
-            raise DataError(side, 1, None, f"no CSV {side.with_suffix('.csv').name} for this sidecar",
-                            "each sidecar beside the CSV with the same stem")
-    data = [read(c) for c in csvs]
+    data = [read(c) for c in _csvs(folder)]
+    _folder_checks(folder, data)
+    return data
+
+
+def _validator_hash() -> str:
+    """SHA-256 of the validator's own sources (this module, the units, the schemas)."""
+    h = hashlib.sha256()
+    for f in [Path(__file__), Path(units.__file__), *sorted(SCHEMAS.iterdir())]:
+        h.update(f.name.encode() + b"\0" + f.read_bytes())
+    return h.hexdigest()
+
+
+def content_key(csv_path: Path) -> str:
+    """The stamp of a measurement: SHA-256 of its CSV, its sidecar and the validator."""
+    h = hashlib.sha256(_validator_hash().encode())
+    for f in (csv_path, csv_path.with_suffix(".yaml")):
+        with open(f, "rb") as stream:
+            for block in iter(lambda: stream.read(1 << 20), b""):
+                h.update(block)
+        h.update(b"\0")
+    return h.hexdigest()
+
+
+def bench_files(folder, stamps) -> list[Path]:
+    """The CSV and sidecar of every measurement of a folder, validated as `validate_folder`
+    does, but a table whose bytes were validated before (a file named by its `content_key` in
+    the folder `stamps`) is not read again; its sidecar is (the folder checks need it, and it
+    is small). A new or changed table is validated and stamped."""
+    folder, stamps = Path(folder), Path(stamps)
+    data = []
+    for c in _csvs(folder):
+        sidecar = _sidecar_of(c)
+        meta, stamp = read_sidecar(sidecar), stamps / content_key(c)
+        if not stamp.exists():
+            read_table(c, meta)
+            stamps.mkdir(parents=True, exist_ok=True)
+            stamp.touch()
+        data.append(Dataset(meta["kind"], c, sidecar, meta, None))
+    _folder_checks(folder, data)
+    return [f for d in data for f in (d.csv, d.sidecar)]
+
+
+def _folder_checks(folder: Path, data: list[Dataset]) -> None:
+    """At least one file of each kind, and one geometry for all."""
     for kind in KINDS:
         if not any(d.kind == kind for d in data):
             raise DataError(folder, 1, None, f"no {kind} file",
@@ -378,4 +433,3 @@ def validate_folder(folder) -> list[Dataset]:
                 raise DataError(d.sidecar, line, f"key geometry.{key}",
                                 f"{key} = {d.meta['geometry'].get(key)!r} differs from "
                                 f"{value!r} in {first.sidecar.name}", "one mechanism per folder")
-    return data
