@@ -308,6 +308,10 @@ figures:
 
 # bench data (Section 6): a folder of CSV + YAML sidecars, validated before any job
 # (data/experimental/README.md); `snakemake --config experimental_dir=PATH` for your own
+# what a sweep may cost before it is refused at parse (dipteran.pipeline.chunks.check_budget):
+# the estimate of the whole sweep in CPU hours, and of one chunk job in hours; raise them for
+# a cluster run
+budget: {cpu_hours: 200, job_hours: 24}
 experimental_dir: data/experimental
 experiment:            # processing and identification of the bench data (dipteran.experiment)
   seed: 20261215       # bootstrap draws

@@ -2,7 +2,7 @@ $schema: "https://json-schema.org/draft/2020-12/schema"
 description: dipteran pipeline configuration
 type: object
 additionalProperties: false
-required: [audit, figures]
+required: [audit, budget, figures]
 $defs:
   range:
     type: object
@@ -89,6 +89,14 @@ properties:
       points: {type: integer, minimum: 200, maximum: 100000}
       dps: {type: integer, minimum: 30, maximum: 200}
       seed: {type: integer, minimum: 0}
+  budget:
+    description: the largest estimated cost of a chunked sweep (pipeline.chunks.check_budget)
+    type: object
+    additionalProperties: false
+    required: [cpu_hours, job_hours]
+    properties:
+      cpu_hours: {type: number, exclusiveMinimum: 0}
+      job_hours: {type: number, exclusiveMinimum: 0}
   experimental_dir:
     description: folder of bench CSVs with YAML sidecars (data/experimental/README.md)
     type: string

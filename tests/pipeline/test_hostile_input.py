@@ -16,7 +16,7 @@ import yaml
 
 from conftest import clone_env, tracked_copy
 from dipteran.experiment import formats
-from dipteran.pipeline import safeyaml
+from dipteran.pipeline import chunks, safeyaml
 from dipteran.pipeline.config import ConfigError, blame, load
 from dipteran.pipeline.diffing import load_tolerances
 
@@ -226,3 +226,49 @@ def test_a_changed_validator_validates_again(tmp_path, monkeypatch):
     before = {formats.content_key(c) for c in data.glob("*.csv")}
     monkeypatch.setattr(formats, "_validator_hash", lambda: "another validator")
     assert {formats.content_key(c) for c in data.glob("*.csv")}.isdisjoint(before)
+
+
+# --- large sweeps: estimated before the run ---------------------------------------------------------
+
+def _config():
+    return load(ROOT / "config" / "config.yaml", ROOT / "config" / "schema.yaml")
+
+
+@pytest.mark.parametrize("name", sorted(chunks.JOBS))
+def test_the_shipped_sweeps_fit_the_budget_and_scale_with_their_work(name):
+    cfg = _config()
+    block = cfg["figures"][name]
+    chunks.check_budget(name, block, cfg["budget"])
+    total, chunk = chunks.cost(name, block)
+    assert 0 < chunk <= total
+    grown = yaml.safe_load(yaml.safe_dump(block))          # every sizing key doubled in turn
+    if name in ("ext_lyapunov_map", "ext_basins"):
+        grown["grids"][grown["fidelity"]]["periods"] *= 2
+        grown["grids"][grown["fidelity"]]["transient"] = \
+            2 * grown["grids"][grown["fidelity"]].get("transient", 0)
+    elif name == "ext_region_map":
+        grown["alpha"]["n"] *= 2
+    else:
+        grown["sweep"]["step"] /= 2
+    assert chunks.cost(name, grown)[0] == pytest.approx(2 * total)
+
+
+def test_a_sweep_beyond_the_budget_is_refused_by_snakemake(clone, tmp_path):
+    path = tmp_path / "huge.yaml"
+    path.write_text("figures:\n  ext_lyapunov_map:\n    grids:\n      default:\n"
+                    "        Omega: {min: 0.4, max: 2.0, n: 1001}\n"
+                    "        M0: {min: 0.01, max: 0.6, n: 1001}\n"
+                    "        initial: 16\n        transient: 100000\n        periods: 100000\n")
+    _refused(clone, "--configfile", str(path), names=[
+        "figures.ext_lyapunov_map: the sweep would take about", "budget.cpu_hours = 200",
+        "figures.ext_lyapunov_map.grids.default.Omega.n", "raise budget.cpu_hours"])
+
+
+def test_a_chunk_job_beyond_the_budget_names_the_chunk_that_fits():
+    cfg = _config()
+    block = cfg["figures"]["ext_lyapunov_map"]
+    total, chunk = chunks.cost("ext_lyapunov_map", block)
+    budget = {"cpu_hours": 10 * total / 3600, "job_hours": chunk / 3600 / 4}
+    with pytest.raises(ValueError, match=r"lower figures.ext_lyapunov_map.chunk \(now 164\) "
+                                         r"to at most 41$"):
+        chunks.check_budget("ext_lyapunov_map", block, budget)

@@ -6,7 +6,7 @@
 import os
 import sys
 
-from dipteran.pipeline.config import ConfigError, validate_workflow_config
+from dipteran.pipeline.config import ConfigError, origin, validate_workflow_config
 from dipteran.pipeline.machine import pinned_env
 from dipteran.pipeline.provenance import config_hash, source_hash
 
@@ -86,6 +86,14 @@ def figure_outputs(names):
 
 # -- the chunked sweeps of sweeps.smk: each chunk's config, inputs and resources -----------
 from dipteran.pipeline import chunks as _chunks
+
+# a sweep whose estimated cost is beyond config `budget` is refused before any job
+for _job in _chunks.JOBS:
+    if _job in config["figures"]:
+        try:
+            _chunks.check_budget(_job, config["figures"][_job], config["budget"])
+        except ValueError as _err:
+            raise WorkflowError(f"{origin(['figures', _job], CONFIG_FILES)}: {_err}")
 
 
 def _chunk_config(wildcards):

@@ -42,6 +42,15 @@ def size(name: str, cfg: dict) -> int:
     return len(cfg["cases"]) * g["n"] ** 2
 
 
+def work(name: str, cfg: dict) -> int:
+    """RK4 steps of one grid point: starts x (transient + periods) x steps per period for the
+    map (with the tangent system), periods x steps per period for a basin start."""
+    g = grid(cfg)
+    if _job(name) == "ext_lyapunov_map":
+        return g["initial"] * (g["transient"] + g["periods"]) * cfg["steps_per_period"]
+    return g["periods"] * cfg["steps_per_period"]
+
+
 def lyapunov_rows(cfg: dict, lo: int, hi: int):
     """The rows (DataFrame, column `index`) of Lyapunov-map points lo..hi-1."""
     from dipteran.chaos import lyapunov_map

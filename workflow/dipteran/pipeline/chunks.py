@@ -36,15 +36,18 @@ class Job:
     """A chunked sweep: `folder` under results/, result `kind` ('table' or 'records'),
     `size(cfg)` items (cheap: the workflow calls it when it builds the DAG), `compute`
     ("module:function" of f(cfg, lo, hi) for items lo..hi-1, imported only in the chunk job),
-    `minutes` per item at default fidelity on one core (measured, with a margin of 3; the
-    `runtime` resource) and `mem_mb` per chunk job."""
+    `work(cfg)` units of work per item (RK4 steps, grid points, forcing periods), `seconds`
+    of one core per unit (measured), `keys` the block's keys that set the size (for the
+    refusal of a sweep beyond the budget) and `mem_mb` per chunk job."""
 
     name: str
     folder: str
     kind: str
     size: Callable[[dict], int]
     compute: str
-    minutes: float
+    work: Callable[[dict], float]
+    seconds: float
+    keys: tuple[str, ...]
     mem_mb: int = 600
 
     @property
@@ -61,26 +64,41 @@ class Job:
         return getattr(importlib.import_module(module), function)(cfg, lo, hi)
 
 
-def _chaos(name: str, rows: str, minutes: float) -> Job:
+def _chaos(name: str, rows: str, seconds: float, keys) -> Job:
     return Job(name, "chaos", "table", lambda cfg: chaos_chunks.size(name, cfg),
-               f"dipteran.chaos.chunks:{rows}", minutes)
+               f"dipteran.chaos.chunks:{rows}", lambda cfg: chaos_chunks.work(name, cfg),
+               seconds, keys)
+
+
+def _forced_work(cfg: dict) -> float:
+    """Forcing periods of the costliest case: its periods per sweep point x sweep points."""
+    return max(c["max_periods"] * (c["Omega"]["max"] - c["Omega"]["min"]) / cfg["sweep"]["step"]
+               for c in cfg["cases"])
 
 
 #: every chunked sweep.  Items: grid points of the Lyapunov map and starts of the basins
 #: (chaos.chunks), (gamma, beta) rows of the region map (bifurcation.regions.grid_rows),
-#: cases of the forced response (forced.routes.case_responses).  CPU minutes per item measured
-#: on one core in the default rebuild (results/logs/*/JOB/chunk*.log): 3.5e-4 (map point),
-#: 6e-6 (basin start), 4.5e-5 (region row of 241 alphas; 4e-5 for 1201), 0.06-0.09 (forced
-#: case); declared with a margin of 3
+#: cases of the forced response (forced.routes.case_responses).  CPU seconds per unit of work,
+#: from the minutes per item measured on one core in the default rebuild
+#: (results/logs/*/JOB/chunk*.log): 3.5e-4 min per map point of 57 600 tangent RK4 steps,
+#: 6e-6 min per basin start of 2 560 steps, 4.5e-5 min per region row of 241 alphas, 0.1 min
+#: per forced case of 120 000 forcing periods
+_GRID = ("grids.FIDELITY.Omega.n", "grids.FIDELITY.M0.n", "grids.FIDELITY.initial",
+         "grids.FIDELITY.transient", "grids.FIDELITY.periods", "steps_per_period")
 JOBS = {j.name: j for j in (
-    _chaos("ext_lyapunov_map", "lyapunov_rows", 1e-3),
-    _chaos("ext_basins", "basin_rows", 2e-5),
+    _chaos("ext_lyapunov_map", "lyapunov_rows", 3.6e-7, _GRID),
+    _chaos("ext_basins", "basin_rows", 1.6e-7,
+           ("cases", "grids.FIDELITY.n", "grids.FIDELITY.periods", "steps_per_period")),
     Job("ext_region_map", "bifurcation", "table",
         lambda cfg: len(cfg["gammas"]) * cfg["beta"]["n"],
-        "dipteran.bifurcation.regions:grid_rows", 1.5e-4),
+        "dipteran.bifurcation.regions:grid_rows", lambda cfg: cfg["alpha"]["n"], 1.2e-5,
+        ("gammas", "alpha.n", "beta.n")),
     Job("ext_forced_response", "forced", "records", lambda cfg: len(cfg["cases"]),
-        "dipteran.forced.routes:case_responses", 0.3, mem_mb=800),
+        "dipteran.forced.routes:case_responses", _forced_work, 5e-5,
+        ("cases", "cases[].max_periods", "cases[].Omega", "sweep.step"), mem_mb=800),
 )}
+#: the margin of a chunk job's declared runtime over its estimate
+MARGIN = 3
 
 
 def job(name: str) -> Job:
@@ -102,10 +120,36 @@ def bounds(name: str, cfg: dict, i: int) -> tuple[int, int]:
     return i * cfg["chunk"], min((i + 1) * cfg["chunk"], job(name).size(cfg))
 
 
+def cost(name: str, cfg: dict) -> tuple[float, float]:
+    """(CPU seconds of the whole sweep, of its largest chunk job), estimated from the block."""
+    j = job(name)
+    per_item = j.work(cfg) * j.seconds
+    return j.size(cfg) * per_item, min(cfg["chunk"], j.size(cfg)) * per_item
+
+
 def runtime(name: str, cfg: dict) -> int:
-    """Minutes to declare for one chunk job (publication grids cost ~20x the default)."""
-    scale = 20 if cfg.get("fidelity", "default") == "publication" else 1
-    return max(1, int(round(job(name).minutes * cfg["chunk"] * scale)) + 1)
+    """Minutes to declare for one chunk job: its estimate with the MARGIN."""
+    return max(1, int(round(MARGIN * cost(name, cfg)[1] / 60)) + 1)
+
+
+def check_budget(name: str, cfg: dict, budget: dict) -> None:
+    """Refuse, before any job, a sweep whose estimate is beyond `budget` (config `budget`:
+    cpu_hours for the sweep, job_hours for one chunk job), with the estimate and the keys to
+    change."""
+    total, chunk = cost(name, cfg)
+    where = f"figures.{name}"
+    fid = cfg.get("fidelity", "default")
+    keys = ", ".join(f"{where}.{k.replace('FIDELITY', fid)}" for k in job(name).keys)
+    if total > budget["cpu_hours"] * 3600:
+        raise ValueError(f"{where}: the sweep would take about {total / 3600:.3g} CPU hours "
+                         f"({job(name).size(cfg):,} items of {job(name).work(cfg):.3g} units "
+                         f"each), more than budget.cpu_hours = {budget['cpu_hours']:g}; lower "
+                         f"{keys}, or raise budget.cpu_hours to run it (e.g. on a cluster)")
+    if chunk > budget["job_hours"] * 3600:
+        fit = max(1, int(budget["job_hours"] * 3600 / (chunk / min(cfg["chunk"], job(name).size(cfg)))))
+        raise ValueError(f"{where}: one chunk job would take about {chunk / 3600:.3g} hours, "
+                         f"more than budget.job_hours = {budget['job_hours']:g}; lower "
+                         f"{where}.chunk (now {cfg['chunk']}) to at most {fit}")
 
 
 def compute(name: str, cfg: dict, i: int):
