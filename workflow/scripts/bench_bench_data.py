@@ -28,9 +28,14 @@ def folder_with_release(folder: Path, rows: int, cfg: dict) -> Path:
     """The synthetic set in `folder`, its first release replaced by one of `rows` samples."""
     synthetic.write(folder, cfg)
     rng = np.random.default_rng(cfg["seed"])
-    table, meta = synthetic.free_release(Prototype(), rng, cfg["releases_deg"][0],
-                                         rows / synthetic.FPS)
-    stem = sorted(folder.glob("release_*.csv"))[0].stem
+    drift, synthetic.DRIFT = synthetic.DRIFT, 0.0   # the camera's zero drift (0.3 deg/s) would
+    try:                                            # carry a 70-minute record past a full turn
+        table, meta = synthetic.free_release(Prototype(), rng, cfg["releases_deg"][0],
+                                             rows / synthetic.FPS)
+    finally:
+        synthetic.DRIFT = drift
+    th0 = cfg["releases_deg"][0]
+    stem = f"release_{th0:+04d}deg".replace("+", "p").replace("-", "m")
     write_text(folder / f"{stem}.csv", table.to_csv(index=False, lineterminator="\n"))
     write_text(folder / f"{stem}.yaml", yaml.safe_dump(meta, sort_keys=False))
     return folder / f"{stem}.csv"
