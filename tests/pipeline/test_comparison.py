@@ -32,8 +32,16 @@ def test_rebuild_matches_committed_results(rebuild, tmp_path, record_property):
     assert diff.ok, diff.summary()
 
 
-def test_this_machine_is_in_the_byte_layer_exactly_where_pinned():
-    assert (layer_here() == "bytes") == machine.byte_identical_here()
+@pytest.mark.parametrize("system, arch, switch, layer", [
+    ("Linux", "x86_64", "on", "bytes"), ("Linux", "x86_64", "off", "tolerances"),
+    ("Linux", "aarch64", "on", "tolerances"), ("Darwin", "x86_64", "on", "tolerances")])
+def test_the_byte_layer_is_promised_on_pinned_x86_64_linux_only(monkeypatch, system, arch,
+                                                                switch, layer):
+    monkeypatch.setattr(machine.platform, "system", lambda: system)
+    monkeypatch.setattr(machine.platform, "machine", lambda: arch)
+    monkeypatch.setenv(machine.SWITCH, switch)
+    assert layer_here() == layer
+    assert (machine.PINS.items() <= machine.pinned_env().items()) == (layer == "bytes")
 
 
 def _copy(tmp_path: Path) -> Path:

@@ -10,6 +10,7 @@ import pytest
 from matplotlib.figure import Figure
 from PIL import Image
 
+from dipteran.pipeline.io import known_digits
 from dipteran.pipeline.diffing import (compare_trees, glob_match, load_tolerances, main,
                                        validate_tolerances)
 
@@ -301,3 +302,27 @@ def test_cli_as_module(trees):
     run = subprocess.run([sys.executable, "-m", "dipteran.pipeline.diffing", str(ref), str(cand), "--report", str(report)],
                          capture_output=True, text=True)
     assert run.returncode == 1 and "report.md: missing" in run.stdout
+
+
+@pytest.mark.parametrize("value, error", [(1.23456789, 0.00345678), (-0.09841787115, 1.1586e-05),
+                                          (0.47146701234, 5.64e-07), (1234.5678, 25.0),
+                                          (1.23456e-9, 9.96e-10), (0.3333, 0.0996),
+                                          (0.125, 0.0125)])
+def test_known_digits_agrees_with_exact_decimal_rounding(value, error):
+    """Oracle: the error formatted to 2 significant digits by Python's own formatter, and the
+    value quantized in exact decimal arithmetic to that error's last place (half to even)."""
+    import decimal
+    v, e = known_digits(value, error)
+    assert e == float(f"{error:.2g}")
+    place = decimal.Decimal(f"{error:.1e}").as_tuple().exponent
+    exact = decimal.Decimal(value).quantize(decimal.Decimal(1).scaleb(place),
+                                            rounding=decimal.ROUND_HALF_EVEN)
+    assert v == float(exact)
+    assert abs(v - value) <= 0.5 * 10.0 ** place * (1 + 1e-12)
+
+
+def test_known_digits_leaves_values_without_an_error_and_broadcasts():
+    v, e = known_digits([0.123456, 2.0, 3.0], [float("nan"), 0.0, 0.01234])
+    assert list(v) == [0.123456, 2.0, 3.0] and e[1] == 0.0 and e[2] == 0.012
+    v, e = known_digits([0.123456, 0.654321], 0.0012)
+    assert list(v) == [0.1235, 0.6543] and list(e) == [0.0012, 0.0012]

@@ -121,12 +121,16 @@ def numpy_rk4(pars, y0s, T, steps):
     return np.column_stack([th, om])
 
 
-def ensemble():
-    n_side, T = 100, 20 * PERIOD
-    dt = PERIOD / 100
+def ensemble_starts(n_side=100) -> np.ndarray:
+    """The (b) ensemble's initial conditions: an n_side x n_side grid of (theta, omega)."""
     th0, om0 = np.meshgrid(np.linspace(-np.pi, np.pi, n_side, endpoint=False) + 0.013,
                            np.linspace(-1.5, 1.5, n_side))
-    y0s = np.column_stack([th0.ravel(), om0.ravel()])
+    return np.column_stack([th0.ravel(), om0.ravel()])
+
+
+def ensemble():
+    T, dt = 20 * PERIOD, PERIOD / 100
+    y0s = ensemble_starts()
     N, steps = len(y0s), int(round(T / dt))
     threads = numba.get_num_threads()
     print(f"\n(b) ensemble of {N:,d} trajectories, 20 forcing periods (T = {T:.2f}), RK4 with "
@@ -202,17 +206,22 @@ def compile_cost():
                   f"{tan:5.2f} s; ensemble rk4 {rk:5.2f} s, ensemble dop853 {dope:5.2f} s")
 
 
+def lyapunov_work(n=256, periods=200):
+    """Part (d)'s work: (parameter rows, starts, RK4 step, periods): n orbits of one grid
+    column of the Lyapunov map, M0 from 0.05 to 0.6."""
+    from dipteran.chaos.lyapunov import rk4_step
+    pars = np.tile(P.replace(xi=0.1, M0=0.4).values(), (n, 1))
+    pars[:, 5] = np.linspace(0.05, 0.6, n)
+    y0s = np.column_stack([np.linspace(-1.0, 1.0, n), np.zeros(n)])
+    return pars, y0s, rk4_step(PERIOD, 64), periods
+
+
 def lyapunov_throughput():
     """(d) the tangent-linear RK4 of the Lyapunov map (chaos.lyapunov.spectrum_rows): 256 orbits
     of one grid column, 200 forcing periods, renormalised every period, on 1 thread."""
-    from dipteran.chaos.lyapunov import rk4_step, spectrum_rows
-    p = P.replace(xi=0.1, M0=0.4)
-    n, periods = 256, 200
-    pars = np.tile(p.values(), (n, 1))
-    pars[:, 5] = np.linspace(0.05, 0.6, n)
-    y0s = np.column_stack([np.linspace(-1.0, 1.0, n), np.zeros(n)])
-    dt = rk4_step(PERIOD, 64)
-    steps = int(round(PERIOD / dt))
+    from dipteran.chaos.lyapunov import spectrum_rows
+    pars, y0s, dt, periods = lyapunov_work()
+    n, steps = len(y0s), int(round(PERIOD / dt))
     threads = numba.get_num_threads()
     numba.set_num_threads(1)
     spectrum_rows(pars[:4], y0s[:4], 2, 0, dt)                    # warm-up
@@ -228,25 +237,19 @@ def lyapunov_throughput():
 def kernel_times():
     """(e), one process: the kernels' best CPU times, as `name seconds final-state` lines for
     `pins()`: DOP853 over 200 periods at 1e-10, the 10^4-run RK4 ensemble, part (d)'s work."""
-    from dipteran.chaos.lyapunov import rk4_step, spectrum_rows
+    from dipteran.chaos.lyapunov import spectrum_rows
     T = 200 * PERIOD
     D.simulate(P, Y0, T, t_eval=[T], rtol=1e-10, atol=1e-10)
     c, _, tr = best(lambda: D.simulate(P, Y0, T, t_eval=[T], rtol=1e-10, atol=1e-10), 20)
     print(f"dop853 {c:.6f} {float(tr.y[-1][0])!r}")
-    th0, om0 = np.meshgrid(np.linspace(-np.pi, np.pi, 100, endpoint=False) + 0.013,
-                           np.linspace(-1.0, 1.0, 100))
-    y0s = np.column_stack([th0.ravel(), om0.ravel()])
+    y0s = ensemble_starts()
     D.simulate_ensemble(P, y0s[:8], 20 * PERIOD, dt=PERIOD / 100)
     c, _, ens = best(lambda: D.simulate_ensemble(P, y0s, 20 * PERIOD, dt=PERIOD / 100), 3)
     print(f"rk4_ensemble {c:.6f} {float(ens.y_final[0][0])!r}")
-    p = P.replace(xi=0.1, M0=0.4)
-    pars = np.tile(p.values(), (256, 1))
-    pars[:, 5] = np.linspace(0.05, 0.6, 256)
-    y0 = np.column_stack([np.linspace(-1.0, 1.0, 256), np.zeros(256)])
-    dt = rk4_step(PERIOD, 64)
+    pars, y0, dt, periods = lyapunov_work()
     numba.set_num_threads(1)
     spectrum_rows(pars[:4], y0[:4], 2, 0, dt)
-    c, _, rows = best(lambda: spectrum_rows(pars, y0, 200, 0, dt), 3)
+    c, _, rows = best(lambda: spectrum_rows(pars, y0, periods, 0, dt), 3)
     print(f"rk4_tangent {c:.6f} {float(rows[1][0][0])!r}")
 
 

@@ -19,6 +19,7 @@ and `inputs: {<key>: <Job.gathered>}`; the figure reads the gathered file from t
 from __future__ import annotations
 
 import importlib
+import math
 import json
 from dataclasses import dataclass
 from pathlib import Path
@@ -146,7 +147,8 @@ def check_budget(name: str, cfg: dict, budget: dict) -> None:
                          f"each), more than budget.cpu_hours = {budget['cpu_hours']:g}; lower "
                          f"{keys}, or raise budget.cpu_hours to run it (e.g. on a cluster)")
     if chunk > budget["job_hours"] * 3600:
-        fit = max(1, int(budget["job_hours"] * 3600 / (chunk / min(cfg["chunk"], job(name).size(cfg)))))
+        per_item = chunk / min(cfg["chunk"], job(name).size(cfg))
+        fit = max(1, math.floor(budget["job_hours"] * 3600 / per_item * (1 + 1e-12)))
         raise ValueError(f"{where}: one chunk job would take about {chunk / 3600:.3g} hours, "
                          f"more than budget.job_hours = {budget['job_hours']:g}; lower "
                          f"{where}.chunk (now {cfg['chunk']}) to at most {fit}")

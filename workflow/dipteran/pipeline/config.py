@@ -33,8 +33,8 @@ sys.modules.setdefault("rfc3987_syntax", None)
 import jsonschema  # noqa: E402
 from jsonschema import ValidationError  # noqa: E402
 
-from dipteran.pipeline.safeyaml import MAX_NODES, YAMLLimitError, check, describe, load_file, shorten  # noqa: E402,E501
-from dipteran.pipeline.safeyaml import size as _tree_size  # noqa: E402
+from dipteran.pipeline.safeyaml import (  # noqa: E402
+    MAX_NODES, YAMLLimitError, check, describe, load_file, shorten, size as _tree_size)
 
 
 def read_yaml(path):

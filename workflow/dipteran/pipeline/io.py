@@ -34,12 +34,12 @@ def known_digits(values, errors, digits: int = 2):
     and a machine's rounding noise must not reach a committed file. Where an error is 0, NaN
     or infinite, value and error are returned as they are. Scalars or sequences alike."""
     import numpy as np
-    v, e = np.array(values, dtype=float), np.array(errors, dtype=float)
+    v, e = np.broadcast_arrays(np.array(values, dtype=float), np.array(errors, dtype=float))
     v_out, e_out = v.copy(), e.copy()
     for i in np.ndindex(v.shape):
-        err = abs(e[i]) if e.shape else abs(float(e))
-        if err > 0 and np.isfinite(err):
-            place = int(np.floor(np.log10(err))) - (digits - 1)
-            v_out[i] = round(float(v[i]), -place)
-            e_out[i] = round(float(e[i] if e.shape else e), -place)
+        if 0 < abs(e[i]) < np.inf:
+            place = int(np.floor(np.log10(abs(e[i])))) - (digits - 1)
+            if abs(round(float(e[i]), -place)) >= 10.0 ** (place + digits):
+                place += 1                # the error rounds up into the next decade (0.0996)
+            v_out[i], e_out[i] = round(float(v[i]), -place), round(float(e[i]), -place)
     return (v_out.item(), e_out.item()) if v.shape == () else (v_out, e_out)
