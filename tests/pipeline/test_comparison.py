@@ -41,7 +41,8 @@ def test_the_byte_layer_is_promised_on_pinned_x86_64_linux_only(monkeypatch, sys
     monkeypatch.setattr(machine.platform, "machine", lambda: arch)
     monkeypatch.setenv(machine.SWITCH, switch)
     assert layer_here() == layer
-    assert (machine.PINS.items() <= machine.pinned_env().items()) == (layer == "bytes")
+    bare = {machine.SWITCH: switch}                  # an environment without the pins
+    assert (machine.PINS.items() <= machine.pinned_env(bare).items()) == (layer == "bytes")
 
 
 def _copy(tmp_path: Path) -> Path:
