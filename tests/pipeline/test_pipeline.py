@@ -307,8 +307,10 @@ def test_interrupted_rebuild_resumes_byte_identical(tmp_path):
             _kill(proc, sig)
             for f in committed:                              # old or new bytes, never partial
                 assert f.read_bytes() == reference[str(f.relative_to(repo / "results"))], f
-        plain = _snakemake(repo, "-n", "--cores", "1", *TARGETS, "--configfile", "reduced.yaml")
-        assert plain.returncode != 0                         # what the user saw before
+            if i == 0:      # kill -9 of a job Snakemake had started: what a plain run then sees
+                plain = _snakemake(repo, "-n", "--cores", "1", *TARGETS, "--configfile",
+                                   "reduced.yaml")
+                assert plain.returncode != 0, plain.stdout[-2000:]
         log = tmp_path / "make.log"
         proc = _start(repo, log)
         assert proc.wait(timeout=900) == 0, log.read_text()[-3000:]
