@@ -252,10 +252,17 @@ figures:
       predictions: results/experiment/predictions.csv
       fit: results/experiment/fit.csv
       meta: results/experiment/meta.json
-  fig24:               # forced sweeps up and down over the continued response of the fitted model
+  fig24:               # forced sweeps (any directions and levels) over the continued response of the fitted model
     inputs:
       sweeps: results/experiment/sweeps.csv
       theory: results/experiment/theory_forced.csv
+      meta: results/experiment/meta.json
+  ext_bench_records:   # raw forced records: time series, spectra, strobe points, well classes, FRFs
+    inputs:
+      records: results/experiment/records.csv
+      strobe: results/experiment/strobe.csv
+      traces: results/experiment/traces.csv
+      frf: results/experiment/frf.csv
       meta: results/experiment/meta.json
   ext_tangency:        # first homoclinic/heteroclinic tangency from the manifolds vs Melnikov (full model)
     model: {alpha: 1.0, beta: 1.5, gamma: 0.0, kappa: 1.0, xi: 0.1}

@@ -24,7 +24,8 @@ def _static_csv():
 
 def _release_csv():
     t = np.arange(80) * 4.1667
-    th = 60 * np.cos(np.arange(80) / 5.0)
+    i = np.arange(80)
+    th = 60 * np.cos(np.maximum(i - 20, 0) / 5.0)          # held for 20 frames, then released
     return "t_ms,theta_deg\n" + "".join(f"{a:.4f},{b:.3f}\n" for a, b in zip(t, th))
 
 
@@ -133,6 +134,17 @@ def swap_rows(stem, i, j):
 
 def remove(name):
     return lambda folder: (folder / name).unlink()
+
+
+def _duffing_release_beside(folder):
+    """A second release of another model class (a duffing bench's displacement record)."""
+    shutil.copy(folder / "release.csv", folder / "r2.csv")
+    meta = {**SIDECARS["release"], "model": "duffing", "columns": {"time": "t_ms"},
+            "units": {"time": "ms"},
+            "channels": {"theta_deg": {"role": "response", "quantity": "displacement",
+                                       "unit": "mm"}}}
+    del meta["geometry"]
+    (folder / "r2.yaml").write_text(yaml.safe_dump(meta, sort_keys=False))
 
 
 def add_column(stem):
@@ -264,9 +276,13 @@ CASES = {
     "geometry differs between files": (edit_sidecar("sweep", _set(["geometry", "k"], 41.0)),
                                        "sweep.yaml", None, "key geometry.k", "differs"),
     "forcing missing for a sweep": (edit_sidecar("sweep", _del(["forcing"])), "sweep.yaml", None,
-                                    "key forcing", "needs"),
-    "a kind missing from the folder": (lambda f: (remove("sweep.csv")(f), remove("sweep.yaml")(f)),
-                                       None, 1, None, "no forced_sweep file"),
+                                    "key forcing", "required key missing"),
+    "an empty folder": (lambda f: [p.unlink() for p in list(f.iterdir())], None, 1, None,
+                        "no bench file"),
+    "two model classes in one folder": (_duffing_release_beside, "release.yaml", None,
+                                        "key model", "differs"),
+    "a duffing release in angle": (edit_sidecar("release", _set(["model"], "duffing")),
+                                   "release.yaml", None, "key model", "displacement"),
     "not UTF-8": (edit_text("static", "csv", lambda b: b.replace(b"dir", b"r\xe9p", 1)),
                   "static.csv", 1, None, "not UTF-8"),
 }
@@ -323,7 +339,7 @@ def test_malformed_file_is_refused_naming_file_line_column(case, folder):
 
 def test_shipped_data_set_is_valid_and_synthetic():
     data = formats.validate_folder(REPO / "data" / "experimental")
-    assert {d.kind for d in data} == set(formats.KINDS)
+    assert {d.kind for d in data} >= {"static_moment", "free_release", "forced_sweep"}
     assert all(d.synthetic for d in data)
     total = sum(p.stat().st_size for p in (REPO / "data" / "experimental").iterdir())
     assert total < 400_000

@@ -9,5 +9,6 @@ from dipteran.experiment import bench  # noqa: E402
 
 log = to_log(snakemake)  # noqa: F821
 meta = bench.process(snakemake.params.folder, dict(snakemake.output))  # noqa: F821
-log.info("processed %d files of %s (synthetic: %s)", len(meta["files"]), meta["folder"],
-         meta["synthetic"])
+log.info("processed %d files of %s (model %s, data hash %s; %d marked synthetic)",
+         len(meta["files"]), meta["folder"], meta["model"], meta["data_hash"],
+         len(meta["synthetic"]))

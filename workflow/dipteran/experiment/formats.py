@@ -1,11 +1,15 @@
 """Bench files: one CSV per measurement with a YAML sidecar (same stem), validated on load.
 
 The CSV layout of each kind is a Frictionless Table Schema (schemas/KIND.json, canonical field
-names; the sidecar's `columns:` maps them to the file's own names).  The sidecar is checked
+names; the sidecar's `columns:` maps them to the file's own names); a raw record (forced_record,
+or a free_release in a sensor channel) declares its other columns under `channels:`, each
+with its quantity and unit (units.channel_si turns them into SI).  The sidecar is checked
 against schemas/sidecar.schema.yaml (JSON Schema), its units against `units.UNITS`.  Tables
 are checked in three stages: the raw text (empty, BOM, delimiter, decimal comma), the
 Frictionless validation of the table schema (types, missing and extra cells), then the
-physics (finite, increasing time, plausible angles, sweep directions, duplicates).  Every
+physics (finite, increasing time, plausible angles, sweep directions, duplicates; a release
+that starts held; a forced record's sampling against its drive, and its drive against the
+excitation channel: the frequency and its unit, the level and peak-to-peak).  Every
 error is a `DataError` naming the file, the line and the column (or sidecar key), what was
 found and what was expected.  Validation only reads the bench files; `bench_files` records
 the measurements it has validated (a stamp per content, outside results/) so that a parse of
@@ -27,19 +31,29 @@ import numpy as np
 import pandas as pd
 import yaml
 
-from dipteran.experiment import units
+from dipteran.experiment import processing, recordings, units
 from dipteran.pipeline import safeyaml
 
 SCHEMAS = Path(__file__).with_name("schemas")
-KINDS = ("static_moment", "free_release", "forced_sweep")
+KINDS = ("static_moment", "free_release", "forced_sweep", "forced_record")
 #: |theta| beyond one full turn is no plausible reading of this mechanism
 MAX_ANGLE = 2 * math.pi
 #: fewest rows a file of each kind must have to be processed (static: more than its 7 fit
 #: parameters; release: a few cycles at a camera rate; sweep: per declared direction)
-MIN_ROWS = {"static_moment": 8, "free_release": 50, "forced_sweep": 3}
+MIN_ROWS = {"static_moment": 8, "free_release": 50, "forced_sweep": 3, "forced_record": 50}
+#: a forced record: the times' rate may differ from the declared one by this much (clock
+#: drift, jitter), and it must hold this many drive periods (a transient, a steady window)
+SAMPLE_RATE_TOLERANCE, MIN_PERIODS = 0.05, 8
+#: the fundamental at the declared frequency explains at least this share of the excitation
+#: channel's variance (a pure drive: ~1; a drive at another frequency: ~0)
+DRIVE_EXPLAINED = 0.5
+#: the excitation's amplitude may differ from the declared level by this factor (a shaker's
+#: amplitude control); a factor 2 is the peak-to-peak slip, 2 pi +- UNIT_SLIP the Hz/rad/s one
+LEVEL_TOLERANCE, UNIT_SLIP = 0.25, 0.05
 #: the processed tables of a folder (experiment.bench.process), named here so that the rules
 #: know them without importing model code
-PROCESSED = ("static", "releases", "release_info", "cycles", "sweeps", "discarded")
+PROCESSED = ("static", "releases", "release_info", "cycles", "sweeps", "discarded", "records",
+             "strobe", "traces", "frf")
 
 
 class DataError(ValueError):
@@ -86,6 +100,14 @@ class Dataset:
 @lru_cache(maxsize=None)
 def table_schema(kind: str) -> dict:
     return json.loads((SCHEMAS / f"{kind}.json").read_text())
+
+
+def fields_of(meta: dict) -> dict:
+    """Canonical field name -> its definition: the kind's table schema, plus one number field
+    per declared channel (named by its CSV column, `channel` its sidecar entry)."""
+    fields = {f["name"]: f for f in table_schema(meta["kind"])["fields"]}
+    return fields | {name: {"name": name, "type": "number", "constraints": {"required": True},
+                            "channel": ch} for name, ch in meta.get("channels", {}).items()}
 
 
 @lru_cache(maxsize=None)
@@ -149,6 +171,7 @@ def read_sidecar(path: Path) -> dict:
                  f"({safeyaml.shorten(err.message)})",
              f"{err.validator} {safeyaml.describe(err.validator_value)}")
     kind = meta["kind"]
+    meta.setdefault("model", "dipteran")
     fields = {f["name"]: f for f in table_schema(kind)["fields"]}
     for canon in meta["columns"]:
         if canon not in fields:
@@ -158,9 +181,17 @@ def read_sidecar(path: Path) -> dict:
         if canon not in meta["columns"] and not f.get("optional"):
             fail(["columns"], f"no column mapped to the required field {canon!r}",
                  f"columns.{canon}: <the CSV's column name>")
+    if kind == "free_release" and ("angle" in meta["columns"]) == ("channels" in meta):
+        fail(["channels" if "channels" in meta else "columns"],
+             "a free release needs exactly one of columns.angle and channels:",
+             "columns: {time, angle} with units.angle, or columns: {time} and one response "
+             "channel under channels:")
     quantities = {fields[c]["quantity"] for c in meta["columns"] if "quantity" in fields[c]}
     if kind == "forced_sweep":
         quantities.add("moment")
+    if kind == "forced_record":
+        quantities |= {"frequency",
+                       "moment" if meta["forcing"]["type"] == "moment" else "acceleration"}
     for q in sorted(quantities):
         if q not in meta["units"]:
             fail(["units"], f"no unit for {q}", f"units.{q}: one of {sorted(units.UNITS[q])}")
@@ -170,14 +201,79 @@ def read_sidecar(path: Path) -> dict:
     for q in meta["units"]:
         if q not in units.UNITS:
             fail(["units", q], f"unknown quantity {q!r}", f"one of {sorted(units.UNITS)}")
-    if kind == "forced_sweep":
-        for key in ("forcing", "directions"):
-            if key not in meta:
-                fail([key], f"a forced sweep needs {key!r}",
-                     "forcing: {moment_amplitude: <total moment about O>} and directions: [up, down]")
-    meta.setdefault("geometry", {}).setdefault("g", 9.81)
+    if "channels" in meta:
+        _channel_checks(meta, fail)
+    if meta["model"] == "duffing" and kind in ("static_moment", "forced_sweep"):
+        fail(["model"], f"a {kind} file needs the mechanism (model dipteran)",
+             "model duffing with free_release or forced_record files")
+    if meta["model"] == "duffing" and "angle" in meta["columns"]:
+        fail(["model"], "model duffing has a displacement coordinate, the file an angle column",
+             "a displacement (or voltage) channel under channels:, or model dipteran")
+    if meta["model"] == "duffing" and meta.get("forcing", {}).get("type") == "moment":
+        fail(["forcing", "type"], "model duffing is driven through its base",
+             "forcing type base (level in units.acceleration)")
+    if "geometry" in meta:
+        meta["geometry"].setdefault("g", 9.81)
     meta["_root"] = root
     return meta
+
+
+#: the motion quantities a free release may be recorded in (its processing finds turning
+#: points of the position; a rate or an acceleration has none at the same instants)
+POSITIONS = ("angle", "displacement")
+
+
+def _channel_checks(meta, fail):
+    """The channels of a raw record: known quantities and units, a sensitivity for a voltage,
+    an arm for a linear sensor on the mechanism, one response at least, one excitation at
+    most, and what each kind and model allows."""
+    kind, model = meta["kind"], meta["model"]
+    chans = meta["channels"]
+    for name, ch in chans.items():
+        q, unit = ch["quantity"], ch["unit"]
+        if unit not in units.UNITS[q]:
+            fail(["channels", name, "unit"], f"unknown unit {unit!r} for {q}",
+                 f"one of {sorted(units.UNITS[q])}")
+        if (q == "voltage") != ("sensitivity" in ch):
+            fail(["channels", name], "a voltage channel needs a sensitivity, and only a voltage "
+                 "channel has one", "sensitivity: {value: <volts per unit>, per: {quantity, unit}}")
+        measured = ch["sensitivity"]["per"] if q == "voltage" else ch
+        mq, munit = measured["quantity"], measured["unit"]
+        if munit not in units.UNITS[mq]:
+            fail(["channels", name, "sensitivity", "per", "unit"],
+                 f"unknown unit {munit!r} for {mq}", f"one of {sorted(units.UNITS[mq])}")
+        if mq == "moment" and ch["role"] != "excitation":
+            fail(["channels", name, "role"], "a moment channel measures the drive",
+                 "role excitation")
+        if ch["role"] == "response":
+            angular = units.angular(mq, munit)
+            if model == "duffing" and angular:
+                fail(["channels", name], f"model duffing has a displacement coordinate, the "
+                     f"channel reads {mq} in {munit}", "linear units (m, m/s, g, ...)")
+            if model == "dipteran" and not angular and "arm" not in ch:
+                fail(["channels", name], f"a linear {mq} sensor on the mechanism needs its "
+                     "radius", "arm: <m, the sensor's distance from the hinge O>")
+            if kind == "free_release" and mq not in POSITIONS:
+                fail(["channels", name, "quantity"], f"a free release recorded in {mq}",
+                     f"a position channel ({', '.join(POSITIONS)}, or a voltage of one)")
+    roles = [ch["role"] for ch in chans.values()]
+    if roles.count("response") < 1:
+        fail(["channels"], "no response channel", "at least one channel with role response")
+    if kind == "free_release" and len(roles) > 1:
+        fail(["channels"], f"{len(roles)} channels", "one response channel")
+    if roles.count("excitation") > 1:
+        fail(["channels"], f"{roles.count('excitation')} excitation channels",
+             "at most one excitation channel")
+    for name, ch in chans.items():
+        if ch.get("frame") == "absolute" and model == "dipteran":
+            fail(["channels", name, "frame"], "absolute motion on the mechanism (its channels "
+                 "read the wings' motion about the hinge)", "frame relative (the default)")
+        if ch.get("frame") == "absolute" and "excitation" not in roles:
+            fail(["channels", name, "frame"], "absolute motion with no excitation channel to "
+                 "subtract", "an excitation channel of the base's motion, or frame relative")
+    if kind == "forced_record" and "sweep" in meta["forcing"] and "excitation" not in roles:
+        fail(["channels"], "a swept-sine record with no excitation channel (its FRF needs one)",
+             "a channel with role excitation")
 
 
 # -- the table -------------------------------------------------------------------------------
@@ -253,7 +349,7 @@ def read_table(path: Path, meta: dict) -> pd.DataFrame:
                             f"the row has {'more' if more else 'fewer'} cells than the header",
                             f"{len(header)} cells per row" +
                             (" (is a decimal comma splitting a number?)" if more else ""))
-    cols = meta["columns"]
+    cols = {**meta["columns"], **{c: c for c in meta.get("channels", {})}}
     side = f"{path.with_suffix('.yaml').name}"
     seen = set()
     for j, name in enumerate(header, start=1):
@@ -268,7 +364,7 @@ def read_table(path: Path, meta: dict) -> pd.DataFrame:
         if name not in cols.values():
             raise DataError(path, 1, j, f"extra column {name!r}, not mapped by {side}",
                             f"only the mapped columns {sorted(cols.values())}")
-    fields = {f["name"]: f for f in table_schema(kind)["fields"]}
+    fields = fields_of(meta)
     inverse = {v: c for c, v in cols.items()}
     user_schema = {"fields": [{k: v for k, v in fields[inverse[h]].items()
                                if k in ("type", "constraints")} | {"name": h} for h in header]}
@@ -288,7 +384,8 @@ def read_table(path: Path, meta: dict) -> pd.DataFrame:
             i = int(np.argmax(bad))
             raise DataError(path, int(table["line"].iat[i]), repr(cols[canon]),
                             f"cell {v[i]!r} is not finite", "a finite number")
-        table[canon] = v * units.factor(f["quantity"], meta["units"][f["quantity"]])
+        table[canon] = (units.channel_si(v, f["channel"])[1] if "channel" in f else
+                        v * units.factor(f["quantity"], meta["units"][f["quantity"]]))
     _physics(path, table, meta, cols)
     return table
 
@@ -315,13 +412,6 @@ def _physics(path, table, meta, cols):
             at(table[canon].to_numpy() <= 0, canon, lambda v: f"uncertainty {v!r} is not positive",
                "a standard uncertainty > 0")
     n_min = MIN_ROWS[kind]
-    if kind == "free_release":
-        t = table["time"].to_numpy()
-        dt = np.diff(t)
-        at(np.r_[False, dt == 0], "time", lambda v: "the time repeats the previous row's",
-           "strictly increasing times")
-        at(np.r_[False, dt < 0], "time", lambda v: "the time decreases",
-           "strictly increasing times")
     if kind == "forced_sweep":
         at(table["frequency"].to_numpy() <= 0, "frequency",
            lambda v: f"frequency {v!r} rad/s is not positive", "a frequency > 0")
@@ -340,9 +430,145 @@ def _physics(path, table, meta, cols):
                lambda v: f"frequency {v:.10g} rad/s repeats in one sweep direction",
                "one steady amplitude per frequency and direction")
         return
+    if kind in ("free_release", "forced_record"):
+        t = table["time"].to_numpy()
+        dt = np.diff(t)
+        at(np.r_[False, dt == 0], "time", lambda v: "the time repeats the previous row's",
+           "strictly increasing times")
+        at(np.r_[False, dt < 0], "time", lambda v: "the time decreases",
+           "strictly increasing times")
+        for name, ch in meta.get("channels", {}).items():
+            to_angle = _angle_factor(ch, meta["model"])
+            if to_angle:
+                at(np.abs(table[name].to_numpy() * to_angle) > MAX_ANGLE, name,
+                   lambda v: f"a reading that means an angle of {v * to_angle:.3g} rad is "
+                             "implausible", f"|angle| <= {MAX_ANGLE:.6g} rad (one full turn)")
     if len(table) < n_min:
         raise DataError(path, int(table["line"].iat[-1]) + 1, None,
                         f"only {len(table)} data rows", f">= {n_min} rows for a {kind} file")
+    if kind == "free_release":
+        _hold_check(path, table, meta, cols)
+    if kind == "forced_record":
+        _drive_checks(path, table, meta, cols)
+
+
+def resolution_si(meta: dict, canon: str) -> float:
+    """The instrument's resolution of a field in SI (0 if not declared): by channel name for
+    a channel (in its unit), else by quantity (in the sidecar's unit of that quantity)."""
+    res = meta["instrument"]["resolution"]
+    if canon in meta.get("channels", {}):
+        return float(units.channel_si(np.array([res.get(canon, 0.0)]),
+                                      meta["channels"][canon])[1][0])
+    quantity = fields_of(meta)[canon]["quantity"]
+    return res.get(quantity, 0.0) * units.factor(quantity, meta["units"][quantity])
+
+
+def _angle_factor(ch: dict, model: str) -> float | None:
+    """The factor from a channel's SI reading to the angle of the mechanism, for a position
+    channel of model dipteran (an angle, or an arc length at the sensor's arm); else None."""
+    if model != "dipteran" or ch["role"] != "response" or \
+            units.channel_reading(ch)[0] not in POSITIONS:
+        return None
+    return float(units.channel_coordinate(1.0, ch, model)[1])
+
+
+def _hold_check(path, table, meta, cols):
+    """A free release starts held at rest (the processing finds the release as the end of
+    the hold): a record that moves from its first sample is refused here, by name."""
+    name = "angle" if "angle" in table else next(iter(meta["channels"]))
+    y = table[name].to_numpy()
+    try:
+        processing.hold(path.name, y, resolution_si(meta, name))
+    except ValueError as err:
+        raise DataError(path, 2, repr(cols[name]), str(err).split(": ", 1)[-1],
+                        f">= {processing.HOLD_MIN} samples held at rest before the release "
+                        "(a record driven throughout is a forced_record)") from None
+
+
+def _drive_checks(path, table, meta, cols):
+    """The sampling of a forced record against its drive, and the drive against the
+    excitation channel: the frequency (Nyquist, samples per period, the unit) and the level
+    (zero-to-peak, not peak-to-peak)."""
+    forcing, side = meta["forcing"], path.with_suffix(".yaml")
+    root = meta["_root"]
+    fu = meta["units"]["frequency"]
+    to_rad_s = units.factor("frequency", fu)
+    drive = forcing.get("frequency") or max(forcing["sweep"].values())
+    omega = drive * to_rad_s
+    t = table["time"].to_numpy()
+    rate = 1.0 / float(np.median(np.diff(t)))
+    declared = meta["instrument"].get("sample_rate")
+    key = "frequency" if "frequency" in forcing else "sweep"
+
+    def refuse(key_path, problem, expected):
+        line, _ = _key_line(root, key_path)
+        raise DataError(side, line, f"key {'.'.join(key_path)}", problem, expected)
+
+    if declared and abs(rate / declared - 1) > SAMPLE_RATE_TOLERANCE:
+        refuse(["instrument", "sample_rate"], f"the times of {path.name} say {rate:.4g} "
+               f"samples/s, the sidecar {declared:.4g}", "the rate the times were recorded at")
+    per_period = 2 * np.pi * rate / omega
+    if per_period <= 2:
+        refuse(["forcing", key], f"the drive {drive:g} {fu} is at or above the Nyquist "
+               f"frequency of {rate:.4g} samples/s ({rate / 2:.4g} Hz)",
+               f"a drive below {rate / 2 * 2 * np.pi / to_rad_s:.4g} {fu}")
+    if per_period < recordings.MIN_SAMPLES_PER_PERIOD:
+        refuse(["forcing", key], f"{per_period:.3g} samples per drive period",
+               f">= {recordings.MIN_SAMPLES_PER_PERIOD} samples per period (record faster)")
+    if "frequency" not in forcing:
+        return
+    exc = [n for n, ch in meta["channels"].items() if ch["role"] == "excitation"]
+    response = next(n for n, ch in meta["channels"].items() if ch["role"] == "response")
+    source = exc[0] if exc else response
+    y = table[source].to_numpy()
+    fit = recordings.harmonics(t, y, omega, 1, name=path.name)
+    seen = processing.fourier_frequency(t, y)
+    slip = min(abs(seen / omega / (2 * np.pi) - 1), abs(seen / omega * 2 * np.pi - 1)) < UNIT_SLIP
+    # the drive's frequency: the excitation must be at it; without one, only a slip of the
+    # unit by 2 pi is told (a response may hold subharmonics or chaos)
+    if (exc and fit.fraction_explained < DRIVE_EXPLAINED) or (not exc and slip):
+        role = "excitation" if exc else "response"
+        refuse(["units", "frequency"] if slip else ["forcing", "frequency"],
+               f"the {role} {source!r} oscillates at {seen / to_rad_s:.4g} {fu}, "
+               f"{seen / omega:.3g} x the declared drive {drive:g} {fu}" +
+               (" (is the unit Hz, not rad/s, or the reverse?)" if slip else ""),
+               "the drive frequency of this record, in units.frequency")
+    periods = (t[-1] - t[0]) * omega / (2 * np.pi)
+    if periods < MIN_PERIODS:
+        refuse(["forcing", key], f"the record holds {periods:.3g} drive periods",
+               f">= {MIN_PERIODS} periods (a transient and a steady window)")
+    if exc:
+        _level_check(meta, exc[0], fit, omega, refuse)
+    try:                # a record that never settles is refused here, by name
+        recordings.settled(path.name, t, table[response].to_numpy(), omega)
+    except ValueError as err:
+        raise DataError(path, 2, repr(response), str(err), "a record whose response settles "
+                        "(record longer, or leave the file out)") from None
+
+
+def _level_check(meta, name, fit, omega, refuse):
+    """The declared drive level against the excitation channel's fundamental (`fit`)."""
+    forcing, ch = meta["forcing"], meta["channels"][name]
+    quantity = "moment" if forcing["type"] == "moment" else "acceleration"
+    measured = units.channel_reading(ch)[0]
+    if (forcing["type"] == "moment") != (measured == "moment") or measured == "angle":
+        refuse(["channels", name, "quantity"], f"a {measured} channel cannot measure a "
+               f"{forcing['type']} drive", "a moment channel (type moment) or a motion "
+               "channel of the base (type base)")
+    # the excitation's fundamental as the drive's quantity (a base motion read as a
+    # displacement or a velocity: times omega^(2 - order))
+    amp = abs(fit.z[0]) * (omega ** (2 - units.ORDER[measured]) if quantity == "acceleration"
+                           else 1.0)
+    unit = meta["units"][quantity]
+    level = forcing["level"] * units.factor(quantity, unit)
+    ratio = amp / level
+    if abs(np.log(ratio)) > np.log(1 + LEVEL_TOLERANCE):
+        hint = (" (is the level peak-to-peak? it is zero-to-peak)" if abs(ratio * 2 - 1) < 0.1
+                else " (is the level half the amplitude?)" if abs(ratio / 2 - 1) < 0.1 else "")
+        refuse(["forcing", "level"], f"the excitation {name!r} has an amplitude of "
+               f"{amp / units.factor(quantity, unit):.4g} {unit}, {ratio:.3g} x the declared "
+               f"level{hint}", f"the drive's zero-to-peak amplitude, within {LEVEL_TOLERANCE:.0%} "
+               "of the excitation channel's")
 
 
 def read(csv_path: Path) -> Dataset:
@@ -374,7 +600,8 @@ def _csvs(folder: Path) -> list[Path]:
 
 def validate_folder(folder) -> list[Dataset]:
     """Every measurement in a folder (sorted by name), validated; DataError on the first bad
-    file.  The folder needs at least one file of each kind and one geometry for all."""
+    file.  Any kinds may be present (the fits use what the data determine); one model class
+    and, for the mechanism, one geometry for all."""
     folder = Path(folder)
     data = [read(c) for c in _csvs(folder)]
     _folder_checks(folder, data)
@@ -420,14 +647,19 @@ def bench_files(folder, stamps) -> list[Path]:
 
 
 def _folder_checks(folder: Path, data: list[Dataset]) -> None:
-    """At least one file of each kind, and one geometry for all."""
-    for kind in KINDS:
-        if not any(d.kind == kind for d in data):
-            raise DataError(folder, 1, None, f"no {kind} file",
-                            f"at least one file of each kind {list(KINDS)}")
+    """At least one measurement (of any kinds), one model class for all, and, for the
+    mechanism, one geometry for all."""
+    if not data:
+        raise DataError(folder, 1, None, "no bench file (CSV with a YAML sidecar)",
+                        f"at least one measurement of a kind in {list(KINDS)}")
     first = data[0]
     for d in data[1:]:
-        for key, value in first.meta["geometry"].items():
+        if d.meta["model"] != first.meta["model"]:
+            line, _ = _key_line(d.meta["_root"], ["model"])
+            raise DataError(d.sidecar, line, "key model", f"model {d.meta['model']} differs "
+                            f"from {first.meta['model']} in {first.sidecar.name}",
+                            "one model class per folder")
+        for key, value in first.meta.get("geometry", {}).items():
             if not math.isclose(d.meta["geometry"].get(key, math.nan), value, rel_tol=1e-9):
                 line, _ = _key_line(d.meta["_root"], ["geometry", key])
                 raise DataError(d.sidecar, line, f"key geometry.{key}",

@@ -45,9 +45,10 @@ import numpy as np
 import pandas as pd
 
 from dipteran.core.params import Params
+from dipteran.forced.shooting import periodic_orbit
 from dipteran.integrate.simulate import Event, simulate
 from dipteran.pipeline.io import known_digits
-from dipteran.statics.landscape import moment, stiffness
+from dipteran.statics.landscape import equilibria, moment, stiffness
 
 #: the kernel's forcing frequency that makes M0 sin(Omega T + pi/2) a constant moment
 OMEGA_CONSTANT = 1e-12
@@ -80,8 +81,39 @@ class Fit:
         rows = [{"data_set": data_set, "parameter": n, "value": v,
                  "stderr_covariance": _two_digits(self.stderr.get(n, np.nan)),
                  "stderr_bootstrap": _two_digits(self.bootstrap.get(n, np.nan)),
-                 "truth": (truth or {}).get(n, np.nan)} for n, v in self.values.items()]
+                 "truth": (truth or {}).get(n, np.nan), **identifiability(self, n)}
+                for n, v in self.values.items()]
         return pd.DataFrame(rows)
+
+
+#: a fitted parameter is determined by the data when its standard error is at most this
+#: fraction of its value (else the data leave it open: reported, with its correlations)
+DETERMINED_RELATIVE = 0.5
+
+
+def identifiability(fit: Fit, name: str) -> dict:
+    """`determined` (yes / no: why) and `correlation` (the parameter it is most correlated
+    with, and the coefficient) of one fitted parameter, from the fit's covariance."""
+    v, err = fit.values[name], fit.stderr.get(name, np.nan)
+    res = fit.result
+    corr = ""
+    if res.covar is not None and name in res.var_names:
+        i = res.var_names.index(name)
+        sd = np.sqrt(np.diag(res.covar))
+        c = res.covar[i] / (sd[i] * sd)
+        c[i] = 0.0
+        others = [(abs(c[j]), res.var_names[j], c[j]) for j in range(len(c))
+                  if res.var_names[j] in fit.values]
+        if others:
+            _, other, cj = max(others)
+            corr = f"{other} {cj:+.2f}"
+    if not np.isfinite(err):
+        why = "no: no covariance (the data do not constrain it)"
+    elif err > DETERMINED_RELATIVE * abs(v):
+        why = f"no: stderr/|value| = {err / max(abs(v), 1e-300):.2g} > {DETERMINED_RELATIVE}"
+    else:
+        why = "yes"
+    return {"determined": why, "correlation": corr}
 
 
 # -- static -----------------------------------------------------------------------------------
@@ -184,6 +216,16 @@ class ReleaseData:
     noise: float
 
 
+def release_data(releases: pd.DataFrame, info: pd.DataFrame, window: float):
+    """ReleaseData per release of the processed tables, the first `window` time units after
+    the release."""
+    out = []
+    for r in info.itertuples():
+        x = releases[(releases["release"] == r.release) & (releases["T"] <= window)]
+        out.append(ReleaseData(x["T"].to_numpy(), x["theta"].to_numpy(), r.theta_hold, r.noise))
+    return out
+
+
 def release_prediction(v: dict, r: ReleaseData, i: int) -> np.ndarray:
     """What the camera sees of release i at the release fit's values v (lmfit valuesdict):
     the kernels' release_model at alpha, beta, gamma, kappa, xi, the bias bias / sigma and
@@ -215,20 +257,21 @@ def _dynamic_params(releases, static, refined, kappa0, xi0, mu0):
 
 
 def fit_releases(releases: list[ReleaseData], static: dict, prior_cov, kappa0=1.0, xi0=0.01,
-                 mu0=0.001, n_boot: int = 0, seed: int = 0, refined=REFINED) -> Fit:
+                 mu0=0.001, n_boot: int = 0, seed: int = 0, refined=REFINED, free=()) -> Fit:
     """Fit kappa, xi, mu (and the camera offset, release times) to the releases.  The static
     parameters `refined` (default REFINED: all that the release model depends on) vary too,
     held to the static fit by a Gaussian prior (their covariance prior_cov, in the order of
     `refined`), so that the static fit's uncertainty reaches kappa, xi, mu and delta_cam;
-    the static parameters not refined are held at the static fit's values.  The fit reports
-    DYNAMIC_NAMES and the refined static parameters (gamma with sigma)."""
-    refined = tuple(refined)
+    the static parameters not refined are held at the static fit's values, except those in
+    `free` (no static curve: they vary with no prior).  The fit reports DYNAMIC_NAMES and
+    the refined and free static parameters (gamma with sigma)."""
+    refined, free = tuple(refined), tuple(free)
     cov = np.atleast_2d(np.asarray(prior_cov, float))
     if cov.shape != (len(refined),) * 2 or set(refined) - set(REFINED):
         raise ValueError(f"fit_releases: prior_cov must be the {len(refined)} x {len(refined)} "
                          f"covariance of refined = {refined} (any of {REFINED}), "
                          f"got shape {cov.shape}")
-    whiten = np.linalg.inv(np.linalg.cholesky(cov))
+    whiten = np.linalg.inv(np.linalg.cholesky(cov)) if refined else np.zeros((0, 0))
     centre = np.array([static[n] for n in refined])
 
     def run(rels, start, prior_centre):
@@ -240,7 +283,7 @@ def fit_releases(releases: list[ReleaseData], static: dict, prior_cov, kappa0=1.
         return lmfit.minimize(resid, start, method="leastsq", scale_covar=True,
                               epsfcn=1e-10)
 
-    start = _dynamic_params(releases, static, refined, kappa0, xi0, mu0)
+    start = _dynamic_params(releases, static, refined + free, kappa0, xi0, mu0)
     v0 = start.valuesdict()
     for i, r in enumerate(releases):          # the release times: a grid search first
         taus = np.linspace(-1.5, 1.5, 31)
@@ -252,7 +295,7 @@ def fit_releases(releases: list[ReleaseData], static: dict, prior_cov, kappa0=1.
     for n in res.params:
         if res.params[n].stderr is not None:
             res.params[n].stderr *= inflate
-    names = DYNAMIC_NAMES + refined + (("gamma",) if "sigma" in refined else ())
+    names = DYNAMIC_NAMES + refined + free + (("gamma",) if "sigma" in refined else ())
     boot = {}
     if n_boot:
         # residuals resampled onto each fitted curve, and the prior's centre drawn from the
@@ -264,7 +307,7 @@ def fit_releases(releases: list[ReleaseData], static: dict, prior_cov, kappa0=1.
         for _ in range(n_boot):
             new = [ReleaseData(r.T, f + rng.choice(r.theta - f, r.T.size), r.theta_hold, r.noise)
                    for r, f in zip(releases, fitted)]
-            fit = run(new, res.params, rng.multivariate_normal(centre, cov))
+            fit = run(new, res.params, rng.multivariate_normal(centre, cov) if refined else centre)
             draws.append([fit.params[n].value for n in names])
         boot = dict(zip(names, np.std(draws, axis=0, ddof=1)))
     return _fit(res, names, boot)
@@ -292,10 +335,153 @@ def static_covariance(fit: Fit, names=REFINED) -> np.ndarray:
     return fit.result.covar[np.ix_(idx, idx)]
 
 
+#: a comparison is flagged poor beyond these: chi^2/dof (the residuals are this many times
+#: the stated uncertainty, squared), R^2 (the model explains less of the variation), and the
+#: Wald-Wolfowitz z of the residuals' signs (runs: systematic misfit; |z| > 3 at 0.3 %)
+CHI2_POOR, R2_POOR, RUNS_POOR = 3.0, 0.5, 3.0
+
+
+def runs_z(residual) -> float:
+    """The Wald-Wolfowitz runs statistic of the residuals' signs (0 for random signs; very
+    negative for long runs of one sign: a systematic misfit)."""
+    r = np.asarray(residual, float)
+    s = r[r != 0] > 0
+    n1, n2 = int(s.sum()), int((~s).sum())
+    if n1 == 0 or n2 == 0:
+        return float("-inf") if s.size > 1 else float("nan")
+    runs = 1 + int(np.sum(s[1:] != s[:-1]))
+    n = n1 + n2
+    mean = 2 * n1 * n2 / n + 1
+    var = 2 * n1 * n2 * (2 * n1 * n2 - n) / (n * n * (n - 1))
+    return float((runs - mean) / np.sqrt(var)) if var > 0 else float("nan")
+
+
 def statistics(observed, predicted, uncertainty, n_params: int) -> dict:
-    """RMSE, R^2 and chi^2/dof of one data set against a model."""
+    """RMSE, R^2, chi^2/dof and the runs z of one data set against a model, and the verdict
+    `quality` (good / poor / not meaningful) with the thresholds that decided it."""
     o, p, u = (np.asarray(x, float) for x in (observed, predicted, uncertainty))
     r = o - p
-    return {"n": int(o.size), "rmse": float(np.sqrt(np.mean(r ** 2))),
-            "r2": float(1 - np.sum(r ** 2) / np.sum((o - o.mean()) ** 2)),
-            "chi2_dof": float(np.sum((r / u) ** 2) / max(o.size - n_params, 1))}
+    spread = float(np.sum((o - o.mean()) ** 2))
+    out = {"n": int(o.size), "rmse": float(np.sqrt(np.mean(r ** 2))),
+           "r2": float(1 - np.sum(r ** 2) / spread) if spread > 0 else float("nan"),
+           "chi2_dof": float(np.sum((r / u) ** 2) / max(o.size - n_params, 1)),
+           "runs_z": runs_z(r)}
+    out.update(quality(out, n_params))
+    return out
+
+
+def quality(stats: dict, n_params: int) -> dict:
+    """The verdict of a comparison from its statistics by the named thresholds."""
+    if stats["n"] <= n_params + 1 or not np.isfinite(stats["r2"]):
+        why = (f"{stats['n']} points for {n_params} fitted parameters"
+               if stats["n"] <= n_params + 1 else "the data do not vary (R^2 undefined)")
+        return {"quality": "not meaningful", "flags": why}
+    flags = [f"chi2/dof {stats['chi2_dof']:.3g} > {CHI2_POOR:g}"] * (stats["chi2_dof"] > CHI2_POOR) \
+        + [f"R^2 {stats['r2']:.3g} < {R2_POOR:g}"] * (stats["r2"] < R2_POOR) \
+        + [f"runs z {stats['runs_z']:.3g} < -{RUNS_POOR:g}"] * (stats["runs_z"] < -RUNS_POOR)
+    return {"quality": "poor" if flags else "good", "flags": "; ".join(flags)}
+
+
+# -- forced response (sweeps and raw forced records) through the shooting of system (10) -----
+def forced_orbit(p: Params, Omega: float, M0: float, guesses):
+    """The 1T periodic orbit (dipteran.periodic_orbit) at Omega, M0 from the first guess
+    that converges, or None."""
+    q = p.replace(Omega=float(Omega), M0=float(M0))
+    for g in guesses:
+        try:
+            return periodic_orbit(q, g)
+        except (RuntimeError, ValueError, FloatingPointError):
+            continue
+    return None
+
+
+def _guesses(p: Params, Omega, amplitude):
+    """Start states for the orbit a bench shows at half peak-to-peak `amplitude`: at each
+    centre of p, displaced by the amplitude in angle (either side) or in rate."""
+    out = []
+    for e in equilibria(p):
+        if e.kind == "center":
+            out += [(e.theta + amplitude, 0.0), (e.theta - amplitude, 0.0),
+                    (e.theta, amplitude * Omega), (e.theta, -amplitude * Omega)]
+    return out
+
+
+def forced_amplitudes(p: Params, points: pd.DataFrame, starts: list):
+    """Half peak-to-peak of the orbit each point's bench was on, at p: the stable orbit
+    nearest the observed amplitude among the point's candidates: every distinct orbit found
+    from `_guesses` at the first call (where the response is multivalued, one per branch),
+    each continued from its last state in `starts` (updated in place: a list of states per
+    point, or None at first), so that a branch the bench was on is not lost when the
+    parameters pass a fold and come back; NaN where none converges."""
+    out = np.full(len(points), np.nan)
+    for i, r in enumerate(points.itertuples()):
+        seeds = starts[i] or [g for g in _guesses(p, r.Omega, r.amplitude)]
+        orbits = [forced_orbit(p, r.Omega, r.M0, [y]) for y in seeds]
+        distinct, kept = [], []
+        for y, o in zip(seeds, orbits):
+            new = o is not None and all(np.linalg.norm(o.y0 - d.y0) > 1e-6 for d in distinct)
+            if new:
+                distinct.append(o)
+            # a seed whose orbit merged with another's (its branch ended at a fold) keeps its
+            # old state: the branch may come back as the parameters move on
+            kept.append(o.y0 if new else np.asarray(y, float))
+        if starts[i] is None:
+            kept = [o.y0 for o in distinct]
+        starts[i] = kept
+        if not distinct:
+            continue
+        pool = [o for o in distinct if o.stable] or distinct
+        out[i] = min(pool, key=lambda o: abs(o.half_p2p - r.amplitude)).half_p2p
+    return out
+
+
+#: the parameters a forced response determines with the static curve fixed (the backbone's
+#: position: the inertia; the peak: the damping)
+FORCED_NAMES = ("kappa", "xi")
+#: the relative step of the central differences that give the forced fit's covariance: a
+#: point whose branch ends at a fold near its frequency makes the residual jump there, and a
+#: step this wide averages over such a jump instead of reading it as an infinite slope (the
+#: minimisation itself steps finely: wide steps stall it on the jumps)
+FORCED_STEP = 0.01
+
+
+def fit_forced(points: pd.DataFrame, base: dict, vary=FORCED_NAMES) -> Fit:
+    """Fit `vary` (of kappa, xi) to forced-response points (columns Omega, M0, amplitude =
+    half peak-to-peak, u_amplitude, may be NaN: then the residual scale is estimated), the
+    other parameters of system (10) held at `base`.  Each point is matched to the orbit the
+    bench was on (forced_amplitudes), followed as the parameters move."""
+    u = points["u_amplitude"].to_numpy(float)
+    scale = not np.all(np.isfinite(u) & (u > 0))
+    u = np.ones(len(points)) if scale else u
+    a = points["amplitude"].to_numpy(float)
+    starts = [None] * len(points)
+    ps = lmfit.Parameters()
+    ps.add("kappa", base["kappa"], min=0.05, max=20.0, vary="kappa" in vary)
+    ps.add("xi", max(base["xi"], 1e-3), min=1e-5, max=1.0, vary="xi" in vary)
+
+    def params(v):
+        return Params(alpha=base["alpha"], beta=base["beta"], gamma=base["gamma"],
+                      kappa=v["kappa"], xi=v["xi"])
+
+    def resid(ps_):
+        model = forced_amplitudes(params(ps_.valuesdict()), points, starts)
+        return np.where(np.isfinite(model), (a - model) / u, a / u)
+
+    res = lmfit.minimize(resid, ps, method="leastsq", scale_covar=scale, epsfcn=1e-8)
+    names = [n for n in ("kappa", "xi") if n in vary]
+    x = np.array([res.params[n].value for n in names])
+    cols = []
+    for j, n in enumerate(names):
+        h = FORCED_STEP * abs(x[j])
+        sides = []
+        for sign in (1, -1):
+            trial = res.params.copy()
+            trial[n].value = x[j] + sign * h
+            sides.append(resid(trial))
+        cols.append((sides[0] - sides[1]) / (2 * h))
+    J = np.array(cols).T
+    cov = np.linalg.pinv(J.T @ J) * (res.redchi if scale else 1.0)
+    res.covar, res.var_names = cov, names
+    for j, n in enumerate(names):
+        res.params[n].stderr = float(np.sqrt(cov[j, j]))
+    return _fit(res, names, {})

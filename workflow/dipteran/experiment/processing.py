@@ -149,6 +149,23 @@ def fourier_frequency(t, y):
     return float(2 * np.pi * k / (pad * (tu[1] - tu[0])))
 
 
+def hold(name, theta, resolution):
+    """(first sample after the hold, noise sigma, rest mask) of a release record: the noise
+    from the first and last HOLD_MIN samples (the wings held, then at rest; a clipped, flat
+    hold alone would say 0), the hold the rest segment at the start.  ValueError if the
+    record starts moving (no hold of HOLD_MIN samples)."""
+    theta = np.asarray(theta, float)
+    noise = max(float(np.std(np.diff(theta[:HOLD_MIN], 2)) / np.sqrt(6)),
+                float(np.std(np.diff(theta[-HOLD_MIN:], 2)) / np.sqrt(6)),
+                resolution / np.sqrt(12))
+    rest = _rest(theta, noise, 9)
+    start = int(np.argmin(rest)) if not rest.all() else len(theta)
+    if start < HOLD_MIN:
+        raise ValueError(f"{name}: no hold before the release (the record moves from its "
+                         f"first samples: {start} at rest)")
+    return start, noise, rest
+
+
 def release(name, T, theta, resolution, saddle=0.0) -> Release:
     """Process one free release (dimensionless time T, angle rad)."""
     T, theta = np.asarray(T, float), np.asarray(theta, float)
@@ -158,16 +175,7 @@ def release(name, T, theta, resolution, saddle=0.0) -> Release:
     T, theta = T[~bad], theta[~bad]
     dt_med = float(np.median(np.diff(T)))
     disc["gaps (dropped frames)"] = int(np.sum(np.diff(T) > GAP * dt_med))
-    # the noise, from the first and last HOLD_MIN samples (the wings held, then at rest;
-    # a clipped, flat hold alone would say 0)
-    noise = max(float(np.std(np.diff(theta[:HOLD_MIN], 2)) / np.sqrt(6)),
-                float(np.std(np.diff(theta[-HOLD_MIN:], 2)) / np.sqrt(6)),
-                resolution / np.sqrt(12))
-    rest = _rest(theta, noise, 9)
-    # the hold: the rest segment at the start; the release its last sample
-    start = int(np.argmin(rest)) if not rest.all() else len(theta)
-    if start < HOLD_MIN:
-        raise ValueError(f"{name}: no hold before the release (the record starts moving)")
+    start, noise, rest = hold(name, theta, resolution)
     # drift: the slope of the angle while the wings are stuck at the end (>= TAIL_MIN
     # samples of rest); the hold is too short to tell a drift from the noise
     tail = np.nonzero(~rest)[0]

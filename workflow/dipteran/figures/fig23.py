@@ -12,7 +12,7 @@ import numpy as np
 import pandas as pd
 
 from dipteran.core.params import Params
-from dipteran.figures.fig22 import fitted_values, label
+from dipteran.figures.fig22 import fitted_values, label, not_drawn, provenance
 from dipteran.free.conservative import orbit, saddles, separatrix_energies
 from dipteran.pipeline import plotting
 from dipteran.pipeline.figure_checks import INTENDED
@@ -63,15 +63,20 @@ def run(cfg: dict, out: dict):
     inp = cfg["inputs"]
     meta = json.loads(Path(inp["meta"]).read_text())
     cyc, pred = pd.read_csv(inp["cycles"]), pd.read_csv(inp["predictions"])
+    if cyc.empty:
+        return not_drawn(out, meta, "the folder holds no free_release file with cycles")
+    if meta["model"] != "dipteran":
+        return not_drawn(out, meta, "the exact backbone is the mechanism's (model dipteran); "
+                         "the releases' fit is in the report")
     fit = pd.read_csv(inp["fit"])
     # the static parameters as the release fit refined them (it reports them beside kappa)
-    v = {**fitted_values(fit, "static"), **fitted_values(fit, "releases")}
+    v = {**meta["nominal"], **fitted_values(fit, "static"), **fitted_values(fit, "releases")}
     nom = meta["nominal"]
     models = {"nominal": Params(alpha=nom["alpha"], beta=nom["beta"], gamma=nom["gamma"],
                                 kappa=nom["kappa"]),
               "fitted": Params(alpha=v["alpha"], beta=v["beta"], gamma=v["gamma"],
                                kappa=v["kappa"])}
-    frames = []
+    frames = [provenance(meta)]
     releases = list(dict.fromkeys(cyc["release"]))
     shown = releases[:cfg["histories"]]
     with plotting.style():
@@ -97,11 +102,11 @@ def run(cfg: dict, out: dict):
                                             ck["amplitude"]))
         ax.set(xlabel=r"frequency $\Omega$ (units of $\omega_n$)",
                ylabel="amplitude (half peak-to-peak, rad)",
-               title=f"{label(meta)}: releases from rest")
+               title=f"{label(meta, releases)}: releases from rest")
         ax.legend(fontsize=5.5, loc="upper right")
         plotting.panel_letter(ax, "a")
         for axh, r, letter in zip(hist, shown, "bcd"):
-            x = pred[(pred["data_set"] == "release") & (pred["key"] == r)]
+            x = pred[(pred["data_set"] == "release") & (pred["file"] == r)]
             axh.plot(x["x"], x["observed"], ".", ms=1.5, color="C0")
             axh.plot(x["x"], x["predicted"], "-", lw=0.8, color="C3")
             frames += [plotting.tidy(letter, f"data:{r}", x["x"], x["observed"]),
