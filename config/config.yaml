@@ -333,3 +333,55 @@ experiment:            # processing and identification of the bench data (dipter
     releases_deg: [60, 100, 150, -120]
     release_duration: 4.0    # s
     sweep: {f_min: 5.0, f_max: 9.0, f_step: 0.1, moment_amplitude: 0.015, periods: 60, settle: 0.02}
+    # raw forced records in the shipped set too: a low-branch step, both branches at 7.6 Hz
+    # (up: low; down: resonant, at 64 samples/s), and the step after the up sweep's jump
+    shipped_records: [step_up06_7p00Hz, step_up08_7p60Hz, step_down05_7p60Hz, step_up09_7p90Hz]
+    raw:                   # raw time series of the virtual bench's instruments (data/examples/)
+      forced_records:      # the robot under a moment m0 sin(2 pi f t), stepped up then down
+        moment_amplitude: 0.015          # N m, total about O
+        f_min: 5.5                       # Hz
+        f_max: 8.8
+        steps: 12                        # per direction (0.3 Hz apart)
+        periods: 40                      # drive periods per step, its transient included
+        truth_periods: 10                # truth amplitude/phase/well: the last periods
+        motion_tol: 0.01                 # truth motion: strobe states repeat to this (relative)
+        settle_periods: 80               # truth motion: of the attractor, continued this far
+        sample_rate: 240.0               # samples/s
+        slow_rate: 64.0                  # samples/s of the slow_steps (7.3 and 8.4 per period)
+        slow_steps: {up: [12], down: [5]}
+        no_excitation_steps: {up: [4, 10], down: [3, 9]}   # moment sensor not recorded
+        pot: {sensitivity: 0.8, noise: 0.001, resolution: 0.001, drift: 2.0e-4}  # V/rad, V, V, V/s
+        acc: {arm: 0.1, noise: 0.01, resolution: 0.002, range: 10.0}             # m, g, g, g
+        moment: {noise: 2.0e-5, resolution: 1.0e-5}                             # N m
+        drop: 0.01                       # fraction of samples dropped
+        timing: {jitter: 2.0e-5, time_resolution: 1.0e-4}                       # s
+      releases:            # free releases from rest, one sensor each
+        duration: 4.0                    # s
+        hold: 0.1                        # s held before the release
+        records:
+          - {theta0_deg: 100, sensor: laser}
+          - {theta0_deg: -120, sensor: laser}
+          - {theta0_deg: 150, sensor: pot}
+          - {theta0_deg: 60, sensor: pot}
+        laser: {arm: 0.1, sample_rate: 500.0, noise: 0.02, resolution: 0.01, range: 250.0}  # m, S/s, mm
+        pot: {sample_rate: 240.0, sensitivity: 0.8, noise: 0.001, resolution: 0.001, drift: 2.0e-4}
+        drop: 0.01
+        timing: {jitter: 2.0e-5, time_resolution: 1.0e-5}                       # s (t in ms)
+      duffing_base:        # a bistable cantilever x'' + c x' + k1 x + k3 x^3 = -a_b(t)
+        well: 0.003                      # m: wells at +-well
+        well_frequency: 8.0              # Hz: small oscillation in a well (k1 = -omega_w^2/2)
+        damping_ratio: 0.02              # c = 2 zeta omega_w
+        levels: [0.3, 1.0]               # m/s^2: base acceleration amplitudes
+        frequencies: [5.0, 6.0, 6.5, 7.0, 8.0, 9.0]   # Hz, stepped up then down per level
+        periods: 40
+        truth_periods: 10
+        motion_tol: 0.01
+        settle_periods: 80
+        sample_rate: 64.0                # samples/s (7.1-12.8 per period)
+        chirp: {level: 0.15, start: 5.0, end: 9.0, duration: 60.0}   # m/s^2, Hz, Hz, s
+        acc: {noise: 0.002, resolution: 0.001, range: 3.5}           # g (on the mass, absolute)
+        vel: {noise: 2.0e-4, resolution: 1.0e-4}                     # m/s (vibrometer, relative)
+        disp: {sensitivity: 1.0, noise: 0.002, resolution: 0.001, drift: 1.0e-4}  # V/mm, V, V, V/s
+        base: {noise: 0.005, resolution: 0.001}                      # m/s^2 (base accelerometer)
+        drop: 0.01
+        timing: {jitter: 2.0e-5, time_resolution: 1.0e-4}

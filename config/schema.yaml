@@ -4,6 +4,42 @@ type: object
 additionalProperties: false
 required: [audit, budget, figures]
 $defs:
+  steps_by_direction:      # experiment.synthetic.raw: step numbers (1-based) per sweep direction
+    type: object
+    additionalProperties: false
+    properties:
+      up: {type: array, items: {type: integer, minimum: 1}, uniqueItems: true}
+      down: {type: array, items: {type: integer, minimum: 1}, uniqueItems: true}
+  sensor:                  # a virtual sensor: Gaussian noise and resolution, in its unit
+    type: object
+    required: [noise, resolution]
+    properties:
+      noise: {type: number, minimum: 0}
+      resolution: {type: number, exclusiveMinimum: 0}
+      sample_rate: {type: number, exclusiveMinimum: 0}
+  sensor_range:
+    allOf: [{$ref: "#/$defs/sensor"}]
+    required: [range]
+    properties: {range: {type: number, exclusiveMinimum: 0}}
+  sensor_arm_range:
+    allOf: [{$ref: "#/$defs/sensor"}]
+    required: [arm, range]
+    properties:
+      arm: {type: number, exclusiveMinimum: 0}
+      range: {type: number, exclusiveMinimum: 0}
+  pot:                     # a voltage sensor: sensitivity (V per rad or per mm) and drift (V/s)
+    allOf: [{$ref: "#/$defs/sensor"}]
+    required: [sensitivity, drift]
+    properties:
+      sensitivity: {type: number, exclusiveMinimum: 0}
+      drift: {type: number}
+  timing:
+    type: object
+    additionalProperties: false
+    required: [jitter, time_resolution]
+    properties:
+      jitter: {type: number, minimum: 0}
+      time_resolution: {type: number, exclusiveMinimum: 0}
   range:
     type: object
     additionalProperties: false
@@ -131,6 +167,97 @@ properties:
               moment_amplitude: {type: number, exclusiveMinimum: 0, description: "N m, total about O"}
               periods: {type: integer, minimum: 10, maximum: 1000}
               settle: {type: number, exclusiveMinimum: 0, maximum: 0.5}
+          shipped_records:
+            description: steps of raw.forced_records also written into the shipped set
+            type: array
+            uniqueItems: true
+            items: {type: string}
+          raw:
+            description: raw time series of the virtual bench (synthetic.write_raw; data/examples/)
+            type: object
+            additionalProperties: false
+            properties:
+              forced_records:
+                type: object
+                additionalProperties: false
+                required: [moment_amplitude, f_min, f_max, steps, periods, truth_periods, motion_tol,
+                           settle_periods, sample_rate, slow_rate, slow_steps, no_excitation_steps,
+                           pot, acc, moment, drop, timing]
+                properties:
+                  moment_amplitude: {type: number, exclusiveMinimum: 0}
+                  f_min: {type: number, exclusiveMinimum: 0}
+                  f_max: {type: number, exclusiveMinimum: 0}
+                  steps: {type: integer, minimum: 1, maximum: 200}
+                  periods: {type: integer, minimum: 8, maximum: 1000}
+                  truth_periods: {type: integer, minimum: 2}
+                  motion_tol: {type: number, exclusiveMinimum: 0, maximum: 0.5}
+                  settle_periods: {type: integer, minimum: 0, maximum: 10000}
+                  sample_rate: {type: number, exclusiveMinimum: 0}
+                  slow_rate: {type: number, exclusiveMinimum: 0}
+                  slow_steps: {$ref: "#/$defs/steps_by_direction"}
+                  no_excitation_steps: {$ref: "#/$defs/steps_by_direction"}
+                  pot: {$ref: "#/$defs/pot"}
+                  acc: {$ref: "#/$defs/sensor_arm_range"}
+                  moment: {$ref: "#/$defs/sensor"}
+                  drop: {type: number, minimum: 0, maximum: 0.5}
+                  timing: {$ref: "#/$defs/timing"}
+              releases:
+                type: object
+                additionalProperties: false
+                required: [duration, hold, records, laser, pot, drop, timing]
+                properties:
+                  duration: {type: number, exclusiveMinimum: 0.5, maximum: 30}
+                  hold: {type: number, exclusiveMinimum: 0}
+                  records:
+                    type: array
+                    minItems: 1
+                    items:
+                      type: object
+                      additionalProperties: false
+                      required: [theta0_deg, sensor]
+                      properties:
+                        theta0_deg: {type: integer, minimum: -179, maximum: 179}
+                        sensor: {enum: [laser, pot]}
+                  laser:
+                    allOf: [{$ref: "#/$defs/sensor_arm_range"}]
+                    required: [sample_rate]
+                  pot:
+                    allOf: [{$ref: "#/$defs/pot"}]
+                    required: [sample_rate]
+                  drop: {type: number, minimum: 0, maximum: 0.5}
+                  timing: {$ref: "#/$defs/timing"}
+              duffing_base:
+                type: object
+                additionalProperties: false
+                required: [well, well_frequency, damping_ratio, levels, frequencies, periods,
+                           truth_periods, motion_tol, settle_periods, sample_rate, chirp, acc, vel,
+                           disp, base, drop, timing]
+                properties:
+                  well: {type: number, exclusiveMinimum: 0}
+                  well_frequency: {type: number, exclusiveMinimum: 0}
+                  damping_ratio: {type: number, minimum: 0}
+                  levels: {type: array, minItems: 1, items: {type: number, exclusiveMinimum: 0}}
+                  frequencies: {type: array, minItems: 1, items: {type: number, exclusiveMinimum: 0}}
+                  periods: {type: integer, minimum: 8, maximum: 1000}
+                  truth_periods: {type: integer, minimum: 2}
+                  motion_tol: {type: number, exclusiveMinimum: 0, maximum: 0.5}
+                  settle_periods: {type: integer, minimum: 0, maximum: 10000}
+                  sample_rate: {type: number, exclusiveMinimum: 0}
+                  chirp:
+                    type: object
+                    additionalProperties: false
+                    required: [level, start, end, duration]
+                    properties:
+                      level: {type: number, exclusiveMinimum: 0}
+                      start: {type: number, exclusiveMinimum: 0}
+                      end: {type: number, exclusiveMinimum: 0}
+                      duration: {type: number, exclusiveMinimum: 0}
+                  acc: {$ref: "#/$defs/sensor_range"}
+                  vel: {$ref: "#/$defs/sensor"}
+                  disp: {$ref: "#/$defs/pot"}
+                  base: {$ref: "#/$defs/sensor"}
+                  drop: {type: number, minimum: 0, maximum: 0.5}
+                  timing: {$ref: "#/$defs/timing"}
   figures:
     # one block per figure; the schema of figures.NAME is config/schema.d/NAME.yaml, merged
     # in by dipteran.config.load_schema (every figure with a schema must be configured)

@@ -223,6 +223,14 @@ def read_sidecar(path: Path) -> dict:
 POSITIONS = ("angle", "displacement")
 
 
+def primary_channel(meta: dict) -> str:
+    """The response channel a record is read from: the first position channel (angle,
+    displacement, or a voltage of one), else the first response channel."""
+    resp = [n for n, ch in meta["channels"].items() if ch["role"] == "response"]
+    pos = [n for n in resp if units.channel_reading(meta["channels"][n])[0] in POSITIONS]
+    return (pos or resp)[0]
+
+
 def _channel_checks(meta, fail):
     """The channels of a raw record: known quantities and units, a sensitivity for a voltage,
     an arm for a linear sensor on the mechanism, one response at least, one excitation at
@@ -518,7 +526,7 @@ def _drive_checks(path, table, meta, cols):
     if "frequency" not in forcing:
         return
     exc = [n for n, ch in meta["channels"].items() if ch["role"] == "excitation"]
-    response = next(n for n, ch in meta["channels"].items() if ch["role"] == "response")
+    response = primary_channel(meta)
     source = exc[0] if exc else response
     y = table[source].to_numpy()
     fit = recordings.harmonics(t, y, omega, 1, name=path.name)
@@ -540,7 +548,7 @@ def _drive_checks(path, table, meta, cols):
     if exc:
         _level_check(meta, exc[0], fit, omega, refuse)
     try:                # a record that never settles is refused here, by name
-        recordings.settled(path.name, t, table[response].to_numpy(), omega)
+        recordings.steady_start(path.name, t, table[response].to_numpy(), omega)
     except ValueError as err:
         raise DataError(path, 2, repr(response), str(err), "a record whose response settles "
                         "(record longer, or leave the file out)") from None

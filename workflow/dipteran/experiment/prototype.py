@@ -122,3 +122,15 @@ def simulate(proto: Prototype, theta0: float, t_eval, omega0: float = 0.0,
     if not sol.success:
         raise RuntimeError(f"prototype.simulate: {sol.message}")
     return sol.y[0], sol.y[1]
+
+
+def acceleration(proto: Prototype, t, theta, thetadot, m0_total: float = 0.0,
+                 omega: float = 1.0, phase: float = 0.0) -> np.ndarray:
+    """thetaddot (rad/s^2) at the states (t, theta, thetadot) (arrays alike) from the same
+    equation `simulate` integrates (forcing m0_total sin(omega t + phase), N m, rad/s)."""
+    acc = _equations()[0]
+    args = proto._args(m0_total, omega, phase)
+    t, theta, thetadot = np.broadcast_arrays(*(np.asarray(v, float) for v in (t, theta, thetadot)))
+    return np.array([acc(tt, q, qd, *args) for tt, q, qd in zip(t.ravel(), theta.ravel(),
+                                                                 thetadot.ravel())]
+                    ).reshape(t.shape)

@@ -25,7 +25,7 @@ import numpy as np
 import pandas as pd
 
 from dipteran.experiment import processing, recordings, units
-from dipteran.experiment.formats import POSITIONS, Dataset, resolution_si
+from dipteran.experiment.formats import POSITIONS, Dataset, primary_channel, resolution_si
 
 #: the harmonics fitted to each channel (the fundamental and the distortion)
 N_HARMONICS = 5
@@ -45,17 +45,6 @@ class Point:
     strobe: pd.DataFrame
     trace: pd.DataFrame
     frf: pd.DataFrame
-
-
-def _position(ch: dict) -> bool:
-    return units.channel_reading(ch)[0] in POSITIONS
-
-
-def primary_channel(meta: dict) -> str:
-    """The response channel the point is read from (see module doc)."""
-    resp = [n for n, ch in meta["channels"].items() if ch["role"] == "response"]
-    pos = [n for n in resp if _position(meta["channels"][n])]
-    return (pos or resp)[0]
 
 
 def _scale(meta: dict) -> float:
@@ -128,9 +117,9 @@ def process(d: Dataset) -> Point:
     samp = recordings.sampling(d.name, t, omega)
     name = primary_channel(meta)
     ch = meta["channels"][name]
-    positional = _position(ch)
+    positional = units.channel_reading(ch)[0] in POSITIONS
     _, y_all = units.channel_coordinate(d.si[name].to_numpy(), ch, meta["model"])
-    settle = recordings.settled(d.name, t, y_all, omega, mask=clipped(d, name))
+    settle = recordings.steady_start(d.name, t, y_all, omega, mask=clipped(d, name))
     keep = t >= settle.t_start
     ts, ys = t[keep], y_all[keep]
     ref_phase, base = _drive_harmonics(d, keep, omega)

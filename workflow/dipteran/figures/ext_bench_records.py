@@ -32,10 +32,14 @@ def spectrum(T, y):
     return 2 * np.pi * np.fft.rfftfreq(tu.size, step), amp
 
 
-def _empty(ax, text):
-    ax.text(0.5, 0.5, text, ha="center", va="center", fontsize=7, transform=ax.transAxes)
-    ax.set_xticks([])
-    ax.set_yticks([])
+def _say(empty: dict):
+    """Panels the data cannot fill: each place says why (its axes removed; after the
+    layout, so that the others keep their places)."""
+    for ax, text in empty.items():
+        box = ax.get_position()
+        ax.figure.text((box.x0 + box.x1) / 2, (box.y0 + box.y1) / 2, text, ha="center",
+                       va="center", fontsize=7)
+        ax.remove()
 
 
 def run(cfg: dict, out: dict):
@@ -48,6 +52,7 @@ def run(cfg: dict, out: dict):
     freq, unit = coordinate_units(meta)
     tlabel = r"$T = \omega_n t$" if meta["model"] == "dipteran" else "t (s)"
     frames = [provenance(meta)]
+    empty = {}
     with plotting.style():
         fig, axes = plt.subplots(3, 2, figsize=(9.0, 9.6))
         (ax_t, ax_s), (ax_p, ax_a), (ax_g, ax_c) = axes
@@ -64,12 +69,12 @@ def run(cfg: dict, out: dict):
             frames.append(plotting.tidy("b", f"spectrum:{f}", w / r["Omega"], amp))
         if files:
             ax_t.set(xlabel=tlabel, ylabel=f"response ({unit})")
-            ax_t.legend(fontsize=5.5, loc="upper right")
+            ax_t.legend(fontsize=5.5, loc="upper left", bbox_to_anchor=(0.0, -0.18), ncol=3)
             ax_s.set(xlabel="frequency / drive frequency", ylabel=f"amplitude ({unit})",
                      xlim=(0, 6))
         else:
-            _empty(ax_t, "no record with a position channel")
-            _empty(ax_s, "no record with a position channel")
+            empty[ax_t] = "no record with a position channel"
+            empty[ax_s] = "no record with a position channel"
         for i, (f, s) in enumerate(strobe.groupby("file", sort=False)):
             # a period-1 record strobes onto one point: its repeats coincide on purpose
             ax_p.plot(s["theta"], s["omega"], ".", ms=2.5, color=f"C{i % 10}", gid=INTENDED)
@@ -77,7 +82,7 @@ def run(cfg: dict, out: dict):
         if len(strobe):
             ax_p.set(xlabel=f"response at the drive's phase 0 ({unit})", ylabel="its rate")
         else:
-            _empty(ax_p, "no strobe points (no position channel)")
+            empty[ax_p] = "no strobe points (no position channel)"
         if len(rec):
             for well, g in rec.groupby("well"):
                 ax_a.errorbar(g["Omega"], g["amplitude"], yerr=g["u_amplitude"],
@@ -92,7 +97,7 @@ def run(cfg: dict, out: dict):
                      title=f"{label(meta, rec['file'])}: {len(rec)} stepped records", )
             ax_a.legend(fontsize=6, loc="upper right")
         else:
-            _empty(ax_a, "no stepped forced record")
+            empty[ax_a] = "no stepped forced record"
         if len(frf):
             for i, (f, g) in enumerate(frf.groupby("file", sort=False)):
                 ax_g.semilogy(g["Omega"], g["gain"], color=f"C{i}", lw=0.8, label=f)
@@ -103,10 +108,12 @@ def run(cfg: dict, out: dict):
             ax_c.set(xlabel=freq, ylabel="coherence", ylim=(0, 1.05))
             ax_g.legend(fontsize=6, loc="upper right")
         else:
-            _empty(ax_g, "no swept-sine record")
-            _empty(ax_c, "no swept-sine record")
+            empty[ax_g] = "no swept-sine record"
+            empty[ax_c] = "no swept-sine record"
         for ax, letter in zip(axes.ravel(), "abcdef"):
-            plotting.panel_letter(ax, letter)
+            if ax not in empty:
+                plotting.panel_letter(ax, letter)
         fig.tight_layout()
+        _say(empty)
         plotting.save_figure(fig, out["png"], out["svg"])
     return plotting.save_table(frames, out["csv"])

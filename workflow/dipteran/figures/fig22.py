@@ -42,10 +42,9 @@ def not_drawn(out: dict, meta, reason: str) -> pd.DataFrame:
     """A figure that says it cannot be drawn from this folder (and why), instead of failing or
     leaving another data set's figure in place; its table records the reason and the data."""
     with plotting.style():
-        fig, ax = plt.subplots(figsize=(6.4, 1.6))
-        ax.set_axis_off()
-        ax.text(0.5, 0.5, f"Not drawn from {meta['folder']}:\n{reason}", ha="center",
-                va="center", fontsize=9, wrap=True)
+        fig = plt.figure(figsize=(6.4, 1.6))
+        fig.text(0.5, 0.5, f"Not drawn from {meta['folder']}:\n{reason}", ha="center",
+                 va="center", fontsize=9, wrap=True)
         plotting.save_figure(fig, out["png"], out["svg"])
     return plotting.save_table([provenance(meta), plotting.tidy("meta", NOT_DRAWN_SERIES + reason,
                                                                 [np.nan], [np.nan])], out["csv"])
