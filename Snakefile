@@ -29,3 +29,12 @@ rule all:
 # every output of every rule, whichever rules file defines it, stays in place until its job
 # replaces it atomically (see kept() in workflow/rules/common.smk)
 keep_every_output(workflow.rules)
+
+
+onerror:
+    # a failed job's previous outputs, restored by Snakemake as if current, are deleted
+    # (workflow/scripts/_log.py; kept() in workflow/rules/common.smk)
+    from _log import remove_outputs_of_failed_jobs
+    from snakemake.logging import logger as _logger
+
+    remove_outputs_of_failed_jobs(snakemake_incomplete, say=_logger.warning)

@@ -60,9 +60,19 @@ def rule_resources(rule_name: str) -> dict:
 
 def kept(path):
     """An output that Snakemake must not delete before its job runs (flag `update`): the job
-    writes it atomically (dipteran.pipeline.io), so an interrupted or failed job leaves the
-    previous, committed version in place (a failed job's file is also restored from
-    Snakemake's backup)."""
+    writes it atomically (dipteran.pipeline.io), so the previous, committed version stays in
+    place until the new one replaces it.
+
+    Interrupted (Ctrl-C, kill -9 of make or Snakemake with its jobs, a closed terminal): the
+    previous version stays, and Snakemake marks the output incomplete, so the next `make`
+    (--rerun-incomplete) reruns the job before anything counts it; no committed file is ever
+    missing.  Failed (the script raised, or its process alone was killed, e.g. by the
+    out-of-memory killer, while Snakemake ran on): Snakemake restores the previous version from
+    its backup, with a fresh time stamp, and records the job as finished, so a later run would
+    count that old output as current.  The job's marker (to_log, workflow/scripts/_log.py)
+    survives the failure, and the Snakefile's `onerror:` (which Snakemake also calls after a
+    Ctrl-C) deletes the outputs it lists unless Snakemake still marks them incomplete: the next
+    run rebuilds them, and `git checkout` brings back the committed ones."""
     return update(path)
 
 
@@ -73,6 +83,15 @@ def keep_every_output(rules):
         for f in r.output:
             if not {"temp", "pipe", "service"} & set(f.flags):
                 f.set_flags({**f.flags, "update": True})
+
+
+def snakemake_incomplete(paths) -> set:
+    """The `paths` that Snakemake marks incomplete (job started, never finished: it reruns
+    them). Snakemake's own record, read through its private API (pinned in requirements.lock;
+    tests/pipeline/test_stale.py notices a change)."""
+    persistence = workflow.persistence
+    persistence._clear_cache()
+    return persistence._filter_incomplete_keys([str(p) for p in paths])
 
 
 def figure_outputs(names):

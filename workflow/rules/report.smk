@@ -14,6 +14,9 @@ rule report:
         paper_figures="workflow/report/paper_figures.yaml",
         lock="requirements.lock",
         notebooks=sorted(str(p) for p in Path(workflow.basedir, "notebooks").glob("*.py")),
+        # the bench tables the experiment section reads (its data hash is checked across them)
+        bench=[*EXPERIMENT_PROCESSED.values(), f"{EXPERIMENT}/fit.csv",
+               f"{RESULTS}/tables/experiment_residuals.csv"],
     output:
         html=kept(REPORT[0]),
         md=kept(REPORT[1]),

@@ -123,6 +123,7 @@ def process(folder, out: dict) -> dict:
             if point.row:
                 tables["records"].append(pd.DataFrame([point.row]))
                 r = point.row
+            if point.row and r["motion"] in raw_records.PERIOD_ONE:
                 tables["sweeps"].append(pd.DataFrame([{
                     "file": d.name, "line": np.nan, "Omega": r["Omega"],
                     "amplitude": r["half_p2p"], "u_amplitude": r["u_amplitude"],

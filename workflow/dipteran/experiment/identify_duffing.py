@@ -22,11 +22,13 @@ import numpy as np
 import pandas as pd
 
 from dipteran.experiment import double_well as dwm
-from dipteran.experiment import identify
+from dipteran.experiment import identify, raw_records
 
 NAMES = ("k1", "k3", "c")
 #: frequencies of each theory curve over the records' range
 THEORY_POINTS = 60
+#: the records the 1T periodic orbits of the model can describe (raw_records.PERIOD_ONE)
+PERIOD_ONE = raw_records.PERIOD_ONE
 
 
 def _start_from_releases(cycles: pd.DataFrame):
@@ -187,6 +189,7 @@ def fit_tables(processed: dict, meta: dict, cfg: dict) -> dict:
             preds.append(pd.DataFrame({"data_set": "release", "file": name, "x": r.T,
                                        "observed": r.theta, "predicted": model,
                                        "nominal": np.nan}))
+    rec = rec[rec["motion"].isin(PERIOD_ONE)].reset_index(drop=True)
     if len(rec):
         with_phase = bool(np.all(np.isfinite(rec["u_phase"])))
         ff = fit_forced(rec, start or _start_from_records(rec), with_phase)

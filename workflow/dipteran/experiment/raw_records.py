@@ -27,8 +27,16 @@ import pandas as pd
 from dipteran.experiment import processing, recordings, units
 from dipteran.experiment.formats import POSITIONS, Dataset, primary_channel, resolution_si
 
+#: the motions the 1T periodic orbits of a model can describe: a record with another (a
+#: period-n, non-periodic) is reported with its class but not fitted, nor drawn as a sweep
+#: point (one without a position channel cannot tell, and is taken as it is)
+PERIOD_ONE = ("period-1", "unknown (no position channel)")
 #: the harmonics fitted to each channel (the fundamental and the distortion)
 N_HARMONICS = 5
+#: strobe points n periods apart agree within this fraction of the response's range (plus
+#: their noise): a record accepted as settled (recordings.settled, 2 % of the fundamental)
+#: may still creep by about 1 % of its range per period, which is not a period of its own
+STROBE_RTOL = 0.01
 #: the longest period (in drive periods) looked for, as far as the steady window affords
 #: recordings.PERIOD_REPEATS returns of it
 MAX_PERIOD = 8
@@ -144,8 +152,10 @@ def process(d: Dataset) -> Point:
     motion = well = "unknown (no position channel)"
     strobe = pd.DataFrame(columns=["file", "Omega", "theta", "omega"])
     if positional:
+        ys = ys - h.drift * (ts - h.t_ref)      # a sensor's zero drift would part the strobes
         periods = (ts[-1] - ts[0]) * omega / (2 * np.pi)
         per = recordings.periodicity(ts, ys, omega, name=d.name, mask=clipped(d, name)[keep],
+                                     rtol=STROBE_RTOL,
                                      max_n=int(np.clip(periods // (recordings.PERIOD_REPEATS + 1),
                                                        1, MAX_PERIOD)))
         motion, well = per.label, recordings.wells(ys, 0.0, name=d.name)

@@ -53,5 +53,92 @@ def pinned_versions(lock: Path, names=("numpy", "scipy", "mpmath", "sympy", "pan
     return {n: pins[n] for n in names if n in pins}
 
 
+
+# -- the bench data a result came from -------------------------------------------------------
+
+#: the column (of a CSV) or key (of a JSON file) that names the bench data an output came from
+DATA_HASH_COLUMN = "data_hash"
+#: in a figure's tidy table (panel, series, x, y, z): the series that carries it
+DATA_HASH_SERIES = f"provenance:{DATA_HASH_COLUMN}="
+#: ... and the series that says a figure could not be drawn from the folder's data (and why)
+NOT_DRAWN_SERIES = "status:not drawn: "
+#: the figures drawn from the bench folder
+BENCH_FIGURES = ("fig22", "fig23", "fig24", "ext_bench_records")
+TIDY_COLUMNS = ["panel", "series", "x", "y", "z"]
+#: what a bench folder's data are (its README and the like are not)
+DATA_SUFFIXES = (".csv", ".yaml", ".yml")
+
+
+def data_hash(files) -> str:
+    """The bench data's name: SHA-256 over (file name, bytes) of the CSV and YAML files among
+    `files` (a bench folder's files, in any order), sorted by name; its first 16 hex digits."""
+    h = hashlib.sha256()
+    for name, data in sorted((Path(f).name, Path(f).read_bytes()) for f in files
+                             if Path(f).suffix.lower() in DATA_SUFFIXES):
+        h.update(name.encode() + b"\0" + str(len(data)).encode() + b"\0" + data)
+    return h.hexdigest()[:16]
+
+
+def read_data_hash(path) -> str | None:
+    """The data hash an output records, or None: a CSV's `data_hash` column (one value for
+    all rows), the `provenance:data_hash=H` series of a figure's tidy table, a JSON file's
+    top-level key `data_hash`. ValueError when a file records several."""
+    import csv
+    path = Path(path)
+    if path.suffix == ".json":
+        value = json.loads(path.read_text()).get(DATA_HASH_COLUMN)
+        return None if value is None else str(value)
+    with path.open(newline="") as f:
+        reader = csv.DictReader(f)
+        columns = reader.fieldnames or []
+        if DATA_HASH_COLUMN in columns:
+            values = {row[DATA_HASH_COLUMN] or "" for row in reader}
+        elif columns == TIDY_COLUMNS:
+            values = {row["series"][len(DATA_HASH_SERIES):] for row in reader
+                      if (row["series"] or "").startswith(DATA_HASH_SERIES)}
+        else:
+            return None
+    if len(values) > 1:
+        shown = ", ".join(sorted(v or "(empty)" for v in values))
+        raise ValueError(f"{path}: its rows come from several bench data sets ({shown})")
+    value = values.pop() if values else ""
+    return value or None
+
+
+def check_one_data(tables: dict[str, str | None]) -> str:
+    """The one data hash of the outputs `tables` ({path: the hash read from it, or None if it
+    records none}); ValueError naming every path and its hash when they differ or one that
+    should record a hash records none."""
+    hashes = {h for h in tables.values()}
+    if len(hashes) == 1 and None not in hashes:
+        return hashes.pop()
+    if not tables:
+        raise ValueError("check_one_data: no outputs to check")
+    parts, seen = [], False
+    for path, h in tables.items():
+        if h is None:
+            parts.append(f"{path} records none")
+        else:
+            parts.append(f"{path} {'from' if seen else 'came from'} {h}")
+            seen = True
+    raise ValueError("the report refuses to put together outputs of different bench data: "
+                     + ", ".join(parts) + "; rebuild them with the same experimental_dir")
+
+
+def bench_outputs(results) -> dict[str, str | None] | None:
+    """{path: data hash} of the bench outputs under `results` that the report puts together
+    (experiment/*.csv and meta.json, tables/experiment_residuals.csv, the tables of the bench
+    figures fig22-fig24), those that exist; None while meta.json records no data hash (results
+    built before the bench pipeline wrote them)."""
+    results = Path(results)
+    meta = results / "experiment" / "meta.json"
+    if not meta.exists() or read_data_hash(meta) is None:
+        return None
+    files = [*sorted((results / "experiment").glob("*.csv")), meta,
+             results / "tables" / "experiment_residuals.csv",
+             *(results / "data" / f"{n}.csv" for n in BENCH_FIGURES)]
+    return {str(f): read_data_hash(f) for f in files if f.exists()}
+
+
 if __name__ == "__main__":
     print(source_hash(Path(sys.argv[1]) if len(sys.argv) > 1 else Path(".")))

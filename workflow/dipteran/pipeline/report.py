@@ -12,6 +12,7 @@ table; nothing here is typed beside its evidence.
 from __future__ import annotations
 
 import html
+import json
 import re
 from dataclasses import dataclass
 from pathlib import Path
@@ -24,6 +25,8 @@ from sympy.parsing.sympy_parser import parse_expr
 
 from dipteran.audit.engine import VERDICTS
 from dipteran.pipeline.io import write_text
+from dipteran.pipeline.provenance import (BENCH_FIGURES, NOT_DRAWN_SERIES, bench_outputs,
+                                          check_one_data)
 
 TITLE = "dipteran — Han & Zhang, rebuilt and audited"
 INTRO = ("A reproducible, self-verifying replication of Y. Han and Z. Zhang, <i>Nonlinear "
@@ -364,22 +367,67 @@ def build(figures: dict[str, str], caption_dir: Path, audit_csv: Path, derivatio
 EXPERIMENT_ANCHOR, EXPERIMENT_TITLE = "experiment", "Theory against experiment"
 
 
+#: the model classes a bench folder is fitted with (its sidecars' `model`)
+MODELS = {"dipteran": "the mechanism of Fig. 1(c) with its geometry, system (10)",
+          "duffing": "the cubic double well x'' + c x' + k1 x + k3 x^3 = -a_b(t) (SI units), "
+                     "for a bench without this geometry"}
+SHIPPED = "data/experimental"
+
+
+def _not_drawn(data_dir: Path) -> dict[str, str]:
+    """Bench figure -> why it was not drawn from the folder (its table says so)."""
+    out = {}
+    for name in BENCH_FIGURES:
+        f = data_dir / f"{name}.csv"
+        if f.exists():
+            series = pd.read_csv(f, usecols=["series"])["series"]
+            why = [v[len(NOT_DRAWN_SERIES):] for v in series
+                   if str(v).startswith(NOT_DRAWN_SERIES)]
+            if why:
+                out[name] = why[0]
+    return out
+
+
 def experiment_section(tables_dir: Path):
     """(anchor, title, html, markdown lines) of the bench comparison, read from
-    TABLES/experiment_residuals.csv and ../experiment/fit.csv; None if the bench rules did not
-    run.  Synthetic data are labelled SYNTHETIC in the heading and in every row."""
+    TABLES/experiment_residuals.csv, ../experiment/fit.csv, records.csv and meta.json; None if
+    the bench rules did not run.  Only files marked synthetic in their sidecars are labelled
+    SYNTHETIC; the model class of the fits, every poor fit (identify.quality), every parameter
+    the data leave open and every figure that could not be drawn are stated."""
     res_csv = Path(tables_dir) / "experiment_residuals.csv"
-    fit_csv = Path(tables_dir).parent / "experiment" / "fit.csv"
+    results = Path(tables_dir).parent
+    fit_csv = results / "experiment" / "fit.csv"
     if not (res_csv.exists() and fit_csv.exists()):
         return None
+    if (bench := bench_outputs(results)) is not None:   # once they record it
+        check_one_data(bench)             # outputs of different bench data: ValueError
     res, fit = pd.read_csv(res_csv), pd.read_csv(fit_csv)
-    synthetic = bool(res["synthetic"].any())
-    tag = "SYNTHETIC data (virtual prototype)" if synthetic else "bench data"
-    lead = (f"Residual statistics of every data set against the model ({tag}); the data "
-            "are SYNTHETIC: they exercise the pipeline and validate nothing about the paper."
-            if synthetic else f"Residual statistics of every data set against the model ({tag}).")
-    r_cols = ["data_set", "model", "n", "rmse", "r2", "chi2_dof"]
-    f_cols = ["data_set", "parameter", "value", "stderr_covariance", "stderr_bootstrap", "truth"]
+    meta = json.loads((results / "experiment" / "meta.json").read_text())
+    records = results / "experiment" / "records.csv"
+    rec = pd.read_csv(records) if records.exists() else pd.DataFrame()
+    n_syn, n_all = len(meta["synthetic"]), len(meta["files"])
+    tag = ("SYNTHETIC data (virtual prototype)" if n_syn == n_all else
+           f"bench data, {n_syn} of {n_all} files SYNTHETIC" if n_syn else "bench data")
+    kinds = ", ".join(f"{n} {k}" for k, n in meta["kinds"].items() if n)
+    lead = [f"Folder {meta['folder']} (data hash {meta['data_hash']}): {kinds}; {tag}.",
+            f"Model class: {meta['model']} — {MODELS[meta['model']]}."]
+    if n_syn == n_all:
+        lead.append("The data are SYNTHETIC: they exercise the pipeline and validate nothing "
+                    "about the paper.")
+    if meta["folder"] != SHIPPED:
+        lead.append(f"The captions of Figs. 22–24 describe the shipped SYNTHETIC set ({SHIPPED}); "
+                    "the figures and tables here are drawn from this folder.")
+    poor = res[res["quality"] != "good"]
+    lead += [f"{r.data_set} against {r.fit}: {r.quality} ({r.flags})." for r in poor.itertuples()]
+    open_ = fit[~fit["determined"].astype(str).str.startswith(("yes", "held"))]
+    lead += [f"{r.parameter} ({r.data_set} fit) is not determined by the data: {r.determined}; "
+             f"most correlated with {r.correlation}." for r in open_.itertuples()]
+    lead += [f"{name} is not drawn: {why}." for name, why in _not_drawn(results / "data").items()]
+    r_cols = ["data_set", "fit", "n", "rmse", "r2", "chi2_dof", "runs_z", "quality", "flags"]
+    f_cols = ["data_set", "parameter", "value", "stderr_covariance", "stderr_bootstrap", "truth",
+              "determined", "correlation"]
+    c_cols = ["file", "Omega", "level", "amplitude", "u_amplitude", "phase", "motion", "well",
+              "samples_per_period", "channels_disagree"]
 
     def fmt(v):
         return f"{v:.4g}" if isinstance(v, float) else str(v)
@@ -394,15 +442,23 @@ def experiment_section(tables_dir: Path):
         return ["| " + " | ".join(cols) + " |", "|" + "---|" * len(cols)] + [
             "| " + " | ".join(fmt(getattr(r, c)) for c in cols) + " |" for r in frame.itertuples()]
 
-    title = f"{EXPERIMENT_TITLE} ({'SYNTHETIC' if synthetic else 'bench'} data)"
-    body = (f"<p>{html.escape(lead)} RMSE in the units of system (10) (moment: 2kl²; angle: "
-            "rad), R², χ²/dof with each reading's uncertainty.</p>" + table_html(res, r_cols) +
+    res, fit = res.fillna(""), fit.fillna({"correlation": ""})
+    title = f"{EXPERIMENT_TITLE} ({'SYNTHETIC' if n_syn == n_all else 'bench'} data)"
+    units = ("RMSE in the units of system (10) (moment: 2kl²; angle: rad)"
+             if meta["model"] == "dipteran" else "RMSE in SI units (m)")
+    body = ("".join(f"<p>{html.escape(x)}</p>" for x in lead) +
+            f"<p>{units}, R², χ²/dof with each reading's uncertainty, the runs z of the "
+            "residuals' signs; quality by the thresholds of dipteran.experiment.identify.</p>" +
+            table_html(res, r_cols) +
             "<h3>Fitted parameters (standard errors: covariance, bootstrap)</h3>" +
             table_html(fit, f_cols))
-    md = [f"## {title}", "", lead, "", *table_md(res, r_cols), "",
+    md = [f"## {title}", "", *[x + "  " for x in lead], "", *table_md(res, r_cols), "",
           "Fitted parameters (standard errors from the covariance and a bootstrap" +
-          ("; `truth`: the virtual prototype's value" if synthetic else "") + "):", "",
+          ("; `truth`: the virtual prototype's value" if n_syn else "") + "):", "",
           *table_md(fit, f_cols), ""]
+    if len(rec):
+        body += "<h3>Raw forced records</h3>" + table_html(rec, c_cols)
+        md += ["Raw forced records:", "", *table_md(rec, c_cols), ""]
     return EXPERIMENT_ANCHOR, title, body, md
 
 
