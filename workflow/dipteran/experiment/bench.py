@@ -45,7 +45,8 @@ COLUMNS = {
     "release_info": ["release", "T_release", "theta_hold", "noise", "drift"],
     "cycles": ["cycle", "T", "amplitude", "center", "frequency", "frequency_crossings", "kind",
                "release"],
-    "sweeps": ["file", "line", "Omega", "amplitude", "u_amplitude", "direction", "M0"],
+    "sweeps": ["file", "line", "Omega", "amplitude", "u_amplitude", "direction", "M0", "phase",
+               "mean"],
     "discarded": ["file", "reason", "count"],
     "records": ["file", "direction", "step", "drive", "Omega", "level", "channel",
                 "samples_per_period", "dropped", "T_settled", "periods_discarded", "amplitude",
@@ -127,7 +128,8 @@ def process(folder, out: dict) -> dict:
                 tables["sweeps"].append(pd.DataFrame([{
                     "file": d.name, "line": np.nan, "Omega": r["Omega"],
                     "amplitude": r["half_p2p"], "u_amplitude": r["u_amplitude"],
-                    "direction": r["direction"] or "stepped", "M0": r["level"], **flag}]))
+                    "direction": r["direction"] or "stepped", "M0": r["level"],
+                    "phase": r["phase"], "mean": r["mean"], **flag}]))
             tables["strobe"].append(point.strobe.assign(**flag))
             tables["frf"].append(point.frf.assign(**flag))
             traces.append(point.trace.assign(**flag))

@@ -395,10 +395,13 @@ def forced_orbit(p: Params, Omega: float, M0: float, guesses):
     return None
 
 
-def _guesses(p: Params, Omega, amplitude):
-    """Start states for the orbit a bench shows at half peak-to-peak `amplitude`: at each
-    centre of p, displaced by the amplitude in angle (either side) or in rate."""
+def _guesses(p: Params, Omega, amplitude, phase=np.nan, mean=np.nan):
+    """Start states for the orbit a bench shows at half peak-to-peak `amplitude`: the state
+    its own harmonics give at the drive's zero phase (a raw record's mean and phase), then at
+    each centre of p, displaced by the amplitude in angle (either side) or in rate."""
     out = []
+    if np.isfinite(phase) and np.isfinite(mean):
+        out.append((mean + amplitude * np.sin(phase), amplitude * Omega * np.cos(phase)))
     for e in equilibria(p):
         if e.kind == "center":
             out += [(e.theta + amplitude, 0.0), (e.theta - amplitude, 0.0),
@@ -415,7 +418,8 @@ def forced_amplitudes(p: Params, points: pd.DataFrame, starts: list):
     parameters pass a fold and come back; NaN where none converges."""
     out = np.full(len(points), np.nan)
     for i, r in enumerate(points.itertuples()):
-        seeds = starts[i] or [g for g in _guesses(p, r.Omega, r.amplitude)]
+        seeds = starts[i] or _guesses(p, r.Omega, r.amplitude, getattr(r, "phase", np.nan),
+                                      getattr(r, "mean", np.nan))
         orbits = [forced_orbit(p, r.Omega, r.M0, [y]) for y in seeds]
         distinct, kept = [], []
         for y, o in zip(seeds, orbits):

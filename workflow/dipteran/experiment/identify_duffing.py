@@ -27,6 +27,11 @@ from dipteran.experiment import identify, raw_records
 NAMES = ("k1", "k3", "c")
 #: frequencies of each theory curve over the records' range
 THEORY_POINTS = 60
+#: Newton steps per orbit in the fits (a guess that needs more is on no nearby orbit)
+NEWTON_STEPS = 12
+#: an orbit whose fundamental is within this fraction of a record's is the record's (the
+#: guesses are tried in turn until one is; else the nearest found)
+SAME_ORBIT = 0.2
 #: the records the 1T periodic orbits of the model can describe (raw_records.PERIOD_ONE)
 PERIOD_ONE = raw_records.PERIOD_ONE
 
@@ -43,14 +48,29 @@ def _start_from_releases(cycles: pd.DataFrame):
 
 
 def _start_from_records(rec: pd.DataFrame):
+    """Start values from the in-well records at the lowest level (the most nearly linear):
+    the resonance where their phase against the drive passes pi/2 (sqrt(-2 k1)), the damping
+    of each as a linear oscillator (1/H = k - omega^2 + i c omega with H = z / (-a_b): c =
+    level sin(phase) / (amplitude omega), their median) and their mean (the well)."""
     intra = rec[rec["well"].str.startswith("intra")]
-    use = intra if len(intra) else rec
-    peak = use.loc[(use["amplitude"] / use["level"]).idxmax()]
-    w = float(peak["Omega"])
+    use = intra[intra["level"] == intra["level"].min()] if len(intra) else rec
+    use = use.sort_values("Omega").drop_duplicates("Omega")
+    ph = np.mod(use["phase"].to_numpy(), 2 * np.pi)
+    w, a = use["Omega"].to_numpy(), use["amplitude"].to_numpy()
+    cross = np.nonzero((ph[:-1] - np.pi / 2) * (ph[1:] - np.pi / 2) < 0)[0]
+    if cross.size:
+        i = cross[0]
+        f = (np.pi / 2 - ph[i]) / (ph[i + 1] - ph[i])
+        w_r, a_r = w[i] + f * (w[i + 1] - w[i]), a[i] + f * (a[i + 1] - a[i])
+    else:
+        i = int(np.argmax(a / use["level"].to_numpy()))
+        w_r, a_r = w[i], a[i]
     means = np.abs(intra["mean"].dropna())
     x_star = float(means.median()) if len(means) else float(rec["amplitude"].max())
-    return {"k1": -w * w / 2, "k3": w * w / (2 * x_star ** 2),
-            "c": float(peak["level"] / (peak["amplitude"] * w))}
+    c = use["level"].to_numpy() * np.sin(use["phase"].to_numpy()) / (a * w)
+    c = c[c > 0]
+    return {"k1": -w_r * w_r / 2, "k3": w_r * w_r / (2 * x_star ** 2),
+            "c": float(np.median(c)) if c.size else float(use["level"].iloc[0] / (a_r * w_r))}
 
 
 def _params(start) -> lmfit.Parameters:
@@ -95,9 +115,15 @@ def fit_releases(releases, start) -> identify.Fit:
 
 # -- forced records ------------------------------------------------------------------------------
 def _orbit(dw, r, start):
+    """The orbit record r's bench was on: continued from `start`, else from the state the
+    record's own harmonics give at the drive's zero phase, else from guesses about the wells
+    (the one nearest the record's amplitude)."""
     forcing = dwm.Forcing(-r.level, r.Omega)
     guesses = [start] if start is not None else []
     mean = r.mean if np.isfinite(r.mean) else None
+    if start is None and mean is not None:
+        guesses.append((mean + r.amplitude * np.sin(r.phase),
+                        r.amplitude * r.Omega * np.cos(r.phase)))
     for x_star in ([w for w in dw.wells() if mean is None or np.sign(w) == np.sign(mean)]
                    if not str(r.well).startswith("cross") else [0.0]):
         guesses += [(x_star + r.amplitude, 0.0), (x_star - r.amplitude, 0.0),
@@ -105,11 +131,12 @@ def _orbit(dw, r, start):
     found = []
     for g in guesses:
         try:
-            found.append(dwm.periodic_orbit(dw, forcing, g))
+            orb = dwm.periodic_orbit(dw, forcing, g, max_iter=NEWTON_STEPS)
         except ValueError:
             continue
-        if start is not None:
-            break
+        if abs(abs(orb.harmonics(1)[1]) / r.amplitude - 1) <= SAME_ORBIT:
+            return orb
+        found.append(orb)
     if not found:
         return None
     return min(found, key=lambda o: abs(abs(o.harmonics(1)[1]) - r.amplitude))
