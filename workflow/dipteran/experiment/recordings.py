@@ -512,14 +512,15 @@ SETTLE_WINDOWS = (1, 2, 3, 4, 6, 8)
 
 def steady_start(name: str, t, y, omega: float, *, mask=None) -> Settling:
     """`settled` with the shortest window of SETTLE_WINDOWS over which the record settles (a
-    subharmonic response settles over its own period); the last refusal if none does."""
-    err = None
+    subharmonic response settles over its own period); the first (one-period) refusal if
+    none does."""
+    errors = []
     for w in SETTLE_WINDOWS:
         try:
             return settled(name, t, y, omega, window=w, mask=mask)
         except ValueError as e:
-            err = e
-    raise err
+            errors.append(e)
+    raise errors[0]
 
 
 def _strobe_channel(name, t, y, omega, times, keep):

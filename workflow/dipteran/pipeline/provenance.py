@@ -137,7 +137,9 @@ def bench_outputs(results) -> dict[str, str | None] | None:
     files = [*sorted((results / "experiment").glob("*.csv")), meta,
              results / "tables" / "experiment_residuals.csv",
              *(results / "data" / f"{n}.csv" for n in BENCH_FIGURES)]
-    return {str(f): read_data_hash(f) for f in files if f.exists()}
+    # a table with a header and no rows (a kind the folder lacks) holds nothing to put together
+    return {str(f): read_data_hash(f) for f in files
+            if f.exists() and (f.suffix == ".json" or len(f.read_text().splitlines()) > 1)}
 
 
 if __name__ == "__main__":
