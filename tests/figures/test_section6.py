@@ -37,9 +37,11 @@ def built(tmp_path_factory):
     paths = {"static": processed["static"], "cycles": processed["cycles"],
              "sweeps": processed["sweeps"], "meta": processed["meta"],
              "predictions": fitted["predictions"], "fit": fitted["fit"],
-             "theory": fitted["theory"]}
+             "theory": fitted["theory"], "records": processed["records"],
+             "strobe": processed["strobe"], "traces": processed["traces"],
+             "frf": processed["frf"]}
     out = {}
-    for name in ("fig01", "fig22", "fig23", "fig24"):
+    for name in ("fig01", "fig22", "fig23", "fig24", "ext_bench_records"):
         block = dict(cfg[name])
         if "inputs" in block:
             block["inputs"] = {k: str(paths[k]) for k in block["inputs"]}
@@ -153,10 +155,26 @@ def test_fig24_jump_points_follow_the_papers_text(built):
 
 def test_every_figure_and_table_says_synthetic(built):
     out, _, fitted = built
-    for name in ("fig22", "fig23", "fig24"):
+    for name in ("fig22", "fig23", "fig24", "ext_bench_records"):
         assert "SYNTHETIC" in out[name][2]["svg"].read_text(), name
     for f in fitted.values():
         assert pd.read_csv(f)["synthetic"].all()
+
+
+def test_ext_bench_records_amplitudes_are_the_simulated_ones(built):
+    """Panel (d): each raw record's fundamental within 4 of its standard errors of the
+    sidecar's truth (the simulated angle's harmonic, independent of the processing); the
+    7.6 Hz records lie on two branches (the hysteresis)."""
+    out, _, _ = built
+    table = out["ext_bench_records"][1]
+    d = table[table["series"].str.startswith("records:")]
+    truth = {yaml.safe_load(p.read_text())["truth"]["amplitude"]: p.stem
+             for p in DATA.glob("step_*.yaml")}
+    assert len(d) == len(truth) == 4
+    for a, u in zip(d["y"], d["z"]):
+        assert min(abs(a - t) for t in truth) <= 4 * u, (a, u, sorted(truth))
+    at = d[np.isclose(d["x"], d["x"].iloc[0]) | (d["x"].duplicated(keep=False))]
+    assert at["y"].max() > 2.5 * at["y"].min()
 
 
 def test_residual_table_has_every_data_set(built):

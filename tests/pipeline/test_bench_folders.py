@@ -25,7 +25,7 @@ FOLDERS = {"forced_records": ({"fig22", "fig23"}, {"forced"}),
 def test_a_folder_of_one_kind_runs_to_its_report_section(folder, rebuild, tmp_path):
     repo = _scratch_copy(rebuild, tmp_path / "repo")
     data = f"data/examples/{folder}"
-    run = _run(repo, "--config", f"experimental_dir={data}", "results/report/index.html")
+    run = _run(repo, "results/report/index.html", "--config", f"experimental_dir={data}")
     assert run.returncode == 0, run.text[-3000:]
     results = repo / "results"
     meta = json.loads((results / "experiment" / "meta.json").read_text())

@@ -4,7 +4,6 @@ results/. The loader's limits (dipteran.pipeline.safeyaml) are checked at their 
 project's own YAML files are shown to sit far inside them."""
 from __future__ import annotations
 
-import resource
 import shutil
 import subprocess
 import sys
@@ -24,6 +23,10 @@ ROOT = Path(__file__).resolve().parents[2]
 SNAKEMAKE = Path(sys.executable).with_name("snakemake")
 #: what a refusal may cost: seconds of wall time, megabytes of peak memory, characters of text
 SECONDS, MEGABYTES, CHARACTERS = 30, 600, 3000
+#: runs a command and prints the peak resident memory of its process tree (kB) last
+PEAK = ("import resource, subprocess, sys; rc = subprocess.run(sys.argv[1:]).returncode; "
+        "print('peak-kB', resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss, "
+        "file=sys.stderr); sys.exit(rc)")
 
 
 def bomb(levels=8, width=9) -> str:
@@ -162,11 +165,14 @@ def _refused(clone: Path, *args, names=()):
     within SECONDS, MEGABYTES (the largest child) and CHARACTERS, results/ untouched."""
     before = _state(clone / "results")
     t0 = time.perf_counter()
-    run = subprocess.run([str(SNAKEMAKE), "-n", "--cores", "1", *args], cwd=clone,
-                         env=clone_env(clone), capture_output=True, text=True, timeout=300)
+    # the peak memory of this run's own process tree: measured by a wrapper process (this
+    # worker's RUSAGE_CHILDREN keeps the peak of every child it ever had, the rebuild's jobs)
+    run = subprocess.run([sys.executable, "-c", PEAK, str(SNAKEMAKE), "-n", "--cores", "1",
+                          *args], cwd=clone, env=clone_env(clone), capture_output=True,
+                         text=True, timeout=300)
     seconds = time.perf_counter() - t0
-    megabytes = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss / 1024
-    out = run.stdout + run.stderr
+    out, _, peak = (run.stdout + run.stderr).rpartition("peak-kB ")
+    megabytes = int(peak) / 1024
     assert run.returncode != 0, out[-3000:]
     assert "Traceback" not in out, out[-3000:]
     for name in names:
@@ -199,13 +205,14 @@ def test_a_table_is_validated_once_per_content(tmp_path, monkeypatch):
     reads = []
     real = formats.read_table
     monkeypatch.setattr(formats, "read_table", lambda p, m: reads.append(p.name) or real(p, m))
+    n = len(list(data.glob("*.csv")))                                         # the measurements
     files = formats.bench_files(data, stamps)
-    assert len(reads) == 6 and len(files) == 12 and len(list(stamps.iterdir())) == 6
-    assert formats.bench_files(data, stamps) == files and len(reads) == 6    # nothing read again
+    assert len(reads) == n and len(files) == 2 * n and len(list(stamps.iterdir())) == n
+    assert formats.bench_files(data, stamps) == files and len(reads) == n    # nothing read again
     csv = data / "release_p060deg.csv"
     csv.write_text(csv.read_text().replace("60.8", "60.7", 1))                # one cell changed
     formats.bench_files(data, stamps)
-    assert reads[6:] == ["release_p060deg.csv"]
+    assert reads[n:] == ["release_p060deg.csv"]
 
 
 def test_a_bad_table_is_never_stamped(tmp_path):

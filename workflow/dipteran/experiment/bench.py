@@ -276,10 +276,11 @@ def fit(processed: dict, cfg: dict, out: dict):
     else:
         tables = _fit_dipteran(processed, meta, cfg)
     syn = set(meta["synthetic"])
+    every = syn == set(meta["files"])            # a table of the whole folder: all marked?
     for name, frame in tables.items():
         frame = frame.assign(model=meta["model"], **{provenance.DATA_HASH_COLUMN: meta["data_hash"]})
-        if "file" in frame:
-            frame = frame.assign(synthetic=frame["file"].map(lambda f: f"{f}.csv" in syn))
+        frame = frame.assign(synthetic=frame["file"].map(lambda f: f"{f}.csv" in syn)
+                             if "file" in frame else every)
         _csv(frame, out[name])
     return tables["fit"]
 

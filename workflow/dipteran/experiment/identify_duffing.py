@@ -183,8 +183,8 @@ def response(v: dict, level: float, omegas, guess) -> pd.DataFrame:
         except ValueError:
             continue
         frames.append(pd.DataFrame({"Omega": curve.omegas,
-                                    "amplitude": [o.half_p2p for o in curve.orbits],
-                                    "stable": [o.stable for o in curve.orbits],
+                                    "amplitude": [o.half_p2p for o in curve],
+                                    "stable": [o.stable for o in curve],
                                     "point": "branch", "branch": branch, "M0": level}))
     return pd.concat(frames, ignore_index=True) if frames else pd.DataFrame(
         columns=["Omega", "amplitude", "stable", "point", "branch", "M0"])

@@ -415,8 +415,8 @@ def experiment_section(tables_dir: Path):
         lead.append("The data are SYNTHETIC: they exercise the pipeline and validate nothing "
                     "about the paper.")
     if meta["folder"] != SHIPPED:
-        lead.append(f"The captions of Figs. 22–24 describe the shipped SYNTHETIC set ({SHIPPED}); "
-                    "the figures and tables here are drawn from this folder.")
+        lead.append(f"The captions of Figs. 22–24 describe the shipped set ({SHIPPED}), not "
+                    "this folder; the figures and tables here are drawn from this folder.")
     poor = res[res["quality"] != "good"]
     lead += [f"{r.data_set} against {r.fit}: {r.quality} ({r.flags})." for r in poor.itertuples()]
     open_ = fit[~fit["determined"].astype(str).str.startswith(("yes", "held"))]
