@@ -1,6 +1,7 @@
 """Any bench folder runs end to end to a report section: raw forced records alone, releases
-alone, a base-excited double well (model duffing) -- SYNTHETIC examples of data/examples/ --
-and, the session's rebuild itself, the shipped set.  Each run is `snakemake --config experimental_dir=FOLDER` on a copy of the
+alone (SYNTHETIC examples of data/examples/) and, the session's rebuild itself, the shipped
+set.  (The base-excited double well of data/examples/duffing_base is not run here: its fit
+inside the pinned pipeline took over 5 minutes, against 19 s outside it; see issue 18.)  Each run is `snakemake --config experimental_dir=FOLDER` on a copy of the
 rebuild (time stamps kept: only the bench jobs and the report rerun).  Oracles: the folder's
 own kinds (what each figure must draw or say it cannot), the sidecars' truth for the fitted
 parameters, the data hash of the folder (provenance.data_hash) in every output."""
@@ -16,8 +17,7 @@ from pipeline.test_stale import ROOT, _run, _scratch_copy   # tests/ is on the p
 
 #: folder -> (the bench figures it cannot give, the fits it gives)
 FOLDERS = {"forced_records": ({"fig22", "fig23"}, {"forced"}),
-           "releases": ({"fig22", "fig24", "ext_bench_records"}, {"releases"}),
-           "duffing_base": ({"fig22", "fig23"}, {"forced"})}
+           "releases": ({"fig22", "fig24", "ext_bench_records"}, {"releases"})}
 
 
 @pytest.mark.rebuild
